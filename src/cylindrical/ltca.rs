@@ -347,13 +347,44 @@ impl GearBody {
     }
 }
 
-/// A candidate point: gear 1 face nodes and weights, gear 2 likewise, gap, width share.
-struct Candidate {
-    pair: usize,
+/// A candidate point: gear 1 face nodes and weights, gear 2 likewise, rigid gap of the
+/// ideal involutes, width share and axial place.
+pub(crate) struct Candidate {
+    /// Index into [`PositionSetup::pairs`].
+    pub pair: usize,
     nodes: [[usize; 4]; 2],
     weights: [[f64; 4]; 2],
-    gap: f64,
-    width: f64,
+    /// $g^0 = s_2 - s_1$ (mm).
+    pub gap: f64,
+    /// Face-width share (mm).
+    pub width: f64,
+    /// Axial coordinate $0 \le z \le b$ (mm).
+    pub z: f64,
+}
+
+/// A tooth pair on the path of contact at one position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PairSetup {
+    pub flank1: i32,
+    pub flank2: i32,
+    /// Mesh order relative to the pair of flank 0: $+1$ the pair that entered after it
+    /// (its contact one base pitch behind), $-1$ the one before.
+    pub offset: i64,
+    /// Contact on the line of action, from $T_1$ (mm).
+    pub s: f64,
+    /// Roll angles of gear 1's and gear 2's flank at the contact (rad).
+    pub theta1: f64,
+    pub theta2: f64,
+}
+
+/// Everything of one mesh position that does not depend on which teeth are in mesh:
+/// the tooth pairs, candidate points and their compliance matrix.
+pub(crate) struct PositionSetup {
+    pub t: f64,
+    pub psi: f64,
+    pub pairs: Vec<PairSetup>,
+    pub cands: Vec<Candidate>,
+    compliance: DMatrix<f64>,
 }
 
 impl SpurContactModel {
@@ -489,23 +520,27 @@ impl SpurContactModel {
         Ok(out)
     }
 
-    /// Mesh stiffness and load sharing at the driving rotation `psi`.
-    fn solve_at(
+    /// Candidate points, rigid gaps and the compliance matrix at the driving rotation
+    /// `psi` (mesh-cycle fraction `t`).
+    pub(crate) fn setup_at(
         &mut self,
         t: f64,
         psi: f64,
         position: usize,
-    ) -> Result<SpurLoadedPosition, StiffnessError> {
+    ) -> Result<PositionSetup, StiffnessError> {
         let tol = 1e-9 * self.gearing.base_pitch;
-        let (rb1, rb2) = (
-            self.gears[0].involute.base_radius,
-            self.gears[1].involute.base_radius,
-        );
+        let rb2 = self.gears[1].involute.base_radius;
         let rho2 = PI - self.ratio * self.sigma * psi;
         let gauss = gauss_legendre(self.options.points_per_face);
+        let crossings = self.crossings1(psi)?;
+        let s_ref = crossings
+            .iter()
+            .find(|c| c.0 == 0)
+            .map(|c| c.1)
+            .ok_or(StiffnessError::NoCandidates { position })?;
         let mut pairs = Vec::new();
         let mut cands: Vec<Candidate> = Vec::new();
-        for (flank1, s1, theta1) in self.crossings1(psi)? {
+        for (flank1, s1, theta1) in crossings {
             if s1 < self.gearing.s_start - tol || s1 > self.gearing.s_end + tol {
                 continue;
             }
@@ -537,12 +572,13 @@ impl SpurContactModel {
                 });
             }
             let pair = pairs.len();
-            pairs.push(SpurPairLoad {
+            pairs.push(PairSetup {
                 flank1,
                 flank2,
+                offset: ((s_ref - s1) / self.gearing.base_pitch).round() as i64,
                 s: s1,
-                force: 0.0,
-                share: 0.0,
+                theta1,
+                theta2,
             });
             let faces = &self.gears[0].faces[&flank1];
             let t_range = |c: &[Vector2<f64>; 4]| {
@@ -594,6 +630,7 @@ impl SpurContactModel {
                         weights: [w1, w2],
                         gap: s2 - s1,
                         width: 0.5 * w * (z1 - z0),
+                        z,
                     });
                 }
             }
@@ -610,9 +647,54 @@ impl SpurContactModel {
         if cands.is_empty() {
             return Err(StiffnessError::NoCandidates { position });
         }
-        let (solution, theta0) = self.contact(&cands)?;
+        let compliance = self.assemble(&cands)?;
+        Ok(PositionSetup {
+            t,
+            psi,
+            pairs,
+            cands,
+            compliance,
+        })
+    }
+
+    /// The contact of `setup` with `extra[i]` (mm) added to candidate `i`'s rigid gap
+    /// (pitch errors, wear, modifications; all zero for the ideal pair).
+    pub(crate) fn solve_setup(
+        &self,
+        setup: &PositionSetup,
+        extra: &[f64],
+    ) -> Result<SpurLoadedPosition, StiffnessError> {
+        if extra.len() != setup.cands.len() {
+            return Err(StiffnessError::InvalidOption {
+                field: "gaps",
+                reason: format!(
+                    "{} extra gaps for {} candidate points",
+                    extra.len(),
+                    setup.cands.len()
+                ),
+            });
+        }
+        let rb1 = self.gears[0].involute.base_radius;
+        let g0: Vec<f64> = setup
+            .cands
+            .iter()
+            .zip(extra)
+            .map(|(c, e)| c.gap + e)
+            .collect();
+        let (solution, theta0) = self.contact(&setup.cands, &setup.compliance, &g0)?;
         let total_force: f64 = solution.forces.iter().sum();
-        for (c, f) in cands.iter().zip(&solution.forces) {
+        let mut pairs: Vec<SpurPairLoad> = setup
+            .pairs
+            .iter()
+            .map(|p| SpurPairLoad {
+                flank1: p.flank1,
+                flank2: p.flank2,
+                s: p.s,
+                force: 0.0,
+                share: 0.0,
+            })
+            .collect();
+        for (c, f) in setup.cands.iter().zip(&solution.forces) {
             pairs[c.pair].force += f;
         }
         for p in &mut pairs {
@@ -620,8 +702,8 @@ impl SpurContactModel {
         }
         let mesh_stiffness = self.torque / (rb1 * rb1 * (solution.theta - theta0));
         Ok(SpurLoadedPosition {
-            t,
-            psi,
+            t: setup.t,
+            psi: setup.psi,
             theta0,
             theta: solution.theta,
             pairs,
@@ -631,8 +713,19 @@ impl SpurContactModel {
         })
     }
 
-    /// Builds $A$ and solves the contact (with the seed-001 fixed point if asked).
-    fn contact(&mut self, cands: &[Candidate]) -> Result<(ContactSolution, f64), StiffnessError> {
+    /// Mesh stiffness and load sharing at the driving rotation `psi`.
+    fn solve_at(
+        &mut self,
+        t: f64,
+        psi: f64,
+        position: usize,
+    ) -> Result<SpurLoadedPosition, StiffnessError> {
+        let setup = self.setup_at(t, psi, position)?;
+        self.solve_setup(&setup, &vec![0.0; setup.cands.len()])
+    }
+
+    /// The compliance matrix $A$ of the candidate points (bodies only).
+    fn assemble(&mut self, cands: &[Candidate]) -> Result<DMatrix<f64>, StiffnessError> {
         for (k, g) in self.gears.iter_mut().enumerate() {
             let f = &g.flanks;
             let wanted: Vec<(usize, Vector3<f64>)> = cands
@@ -657,13 +750,24 @@ impl SpurContactModel {
                 a[(j, i)] = v;
             }
         }
+        Ok(a)
+    }
+
+    /// Solves the contact on the compliance `a` with rigid gaps `g0` (with the seed-001
+    /// fixed point if asked); returns the solution and $\theta_0$.
+    fn contact(
+        &self,
+        cands: &[Candidate],
+        a: &DMatrix<f64>,
+        g0: &[f64],
+    ) -> Result<(ContactSolution, f64), StiffnessError> {
+        let m = cands.len();
         let rb1 = self.gears[0].involute.base_radius;
         let h = vec![rb1; m];
-        let g0: Vec<f64> = cands.iter().map(|c| c.gap).collect();
         let theta0 = g0.iter().fold(f64::INFINITY, |s, g| s.min(g / rb1));
         // Accepted penetration at open points (mm).
         let gap_tol = 1e-10;
-        let mut sol = solve_contact(&a, &g0, &h, self.torque, gap_tol)?;
+        let mut sol = solve_contact(a, g0, &h, self.torque, gap_tol)?;
         if self.options.local == LocalContact::Seed001 {
             let e = self.youngs_modulus;
             for _ in 0..30 {
@@ -673,7 +777,7 @@ impl SpurContactModel {
                     let f = sol.forces[i].max(1e-3 * self.torque / rb1 / m as f64);
                     al[(i, i)] += 1.275 / (e.powf(0.9) * cands[i].width.powf(0.8) * f.powf(0.1));
                 }
-                let next = solve_contact(&al, &g0, &h, self.torque, gap_tol)?;
+                let next = solve_contact(&al, g0, &h, self.torque, gap_tol)?;
                 let change =
                     (next.theta - sol.theta).abs() / (sol.theta - theta0).abs().max(1e-300);
                 sol = next;
@@ -689,6 +793,21 @@ impl SpurContactModel {
     /// centred on the middle of tooth pair 0's path of contact: the pair 0 contact runs
     /// from $s_m - p_b/2$ to $s_m + p_b/2$, $s_m = (s_A + s_E)/2$.
     pub fn mesh_cycle(&mut self, positions: usize) -> Result<SpurMeshCycle, StiffnessError> {
+        let out = self
+            .cycle_rotations(positions)?
+            .into_iter()
+            .enumerate()
+            .map(|(i, (t, psi))| self.solve_at(t, psi, i))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(SpurMeshCycle { positions: out })
+    }
+
+    /// The `(t, psi)` of `positions` uniform points of one mesh cycle (see
+    /// [`SpurContactModel::mesh_cycle`]).
+    pub(crate) fn cycle_rotations(
+        &self,
+        positions: usize,
+    ) -> Result<Vec<(f64, f64)>, StiffnessError> {
         if positions == 0 {
             return Err(StiffnessError::InvalidOption {
                 field: "positions",
@@ -715,9 +834,8 @@ impl SpurContactModel {
         let s_mid = 0.5 * (self.gearing.s_start + self.gearing.s_end);
         let psi0 = (s_mid - 0.5 * self.gearing.base_pitch - s_ref) / rb1;
         let step = self.gearing.base_pitch / rb1 / positions as f64;
-        let out = (0..positions)
-            .map(|i| self.solve_at(i as f64 / positions as f64, psi0 + i as f64 * step, i))
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(SpurMeshCycle { positions: out })
+        Ok((0..positions)
+            .map(|i| (i as f64 / positions as f64, psi0 + i as f64 * step))
+            .collect())
     }
 }
