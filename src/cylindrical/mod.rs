@@ -26,6 +26,7 @@ pub mod potential_energy;
 pub mod ross;
 pub mod section;
 pub mod wear;
+pub mod wear_life;
 
 pub use foundation::FoundationConvention;
 pub use gearing::{CylindricalGear, CylindricalGearing};
