@@ -24,21 +24,27 @@
 //! In mesh cycle $j$ the tooth pair $(i_1, i_2) = (j \bmod z_1,\ j \bmod z_2)$ is in
 //! contact (teeth counted from the pair $(0, 0)$ at $j = 0$, as in
 //! [`crate::excitation::HuntingTooth`]) and
-//! $$e(t) = E_1(i_1) + E_2(i_2),\qquad E_i(k) = s\,F_{pk,i}\cos\alpha_t\cos\beta_b,$$
+//! $$e(t) = -E_1(i_1) + E_2(i_2),\qquad E_i(k) = s\,F_{pk,i}\cos\alpha_t\cos\beta_b,$$
 //! the cumulative pitch deviations $F_{pk}$ of [`crate::excitation::pitch_error`] put
 //! on the line of action (seed 001, $E = f\cos\alpha_t\cos\beta_b$), $s$ a scale (the
 //! seed's 20 % / 100 %), constant over the cycle.
 //!
 //! **Sign.** $e$ enters the mesh force as $F = k_m(\delta - e)$, $\delta$ the
 //! compression of [`crate::rotor::mesh`]: $e > 0$ is a gap the mesh must close before
-//! it carries load. So here $F_{pk} > 0$ means that the *loaded* flank of tooth $k$ lies
-//! behind its nominal place as seen from the mating flank (material missing along the
-//! line of action), on both gears. A set recorded as "ahead in its own sense of
-//! rotation" enters with its sign flipped on the driving gear (its loaded flank leads)
-//! and unchanged on the driven gear (its loaded flank trails). Without pitch errors
-//! $e = 0$ and the excitation repeats every mesh cycle.
+//! it carries load. $F_{pk} > 0$ means that tooth $k$ lies ahead of its nominal place
+//! in its own sense of rotation ([`crate::excitation::pitch_error`]): the driving gear's
+//! loaded flank then leads into the mate (less gap, hence $-E_1$), the driven gear's
+//! loaded flank trails away from it ($+E_2$), the convention of the spur LTCA
+//! ([`crate::cylindrical::ltca_hunting`]). Without pitch errors $e = 0$ and the
+//! excitation repeats every mesh cycle.
+//!
+//! ## From the spur LTCA
+//! [`MeshExcitation::from_hunting_ltca`] takes $k_m$ and $e = r_{b1}\theta_0$ (the
+//! unloaded transmission error: pitch errors and wear) sample by sample over the
+//! hunting period, so the double-contact stiffness may change from cycle to cycle.
 
 use crate::cylindrical::CylindricalGearing;
+use crate::cylindrical::ltca_hunting::HuntingLtca;
 use crate::cylindrical::potential_energy::mesh_stiffness;
 use crate::error::Error;
 use crate::excitation::FourierStiffness;
@@ -56,6 +62,9 @@ pub enum StiffnessSource {
     Iso6336RectangularWave,
     /// A constant stiffness (no parametric excitation).
     Constant,
+    /// $k_m$ and the unloaded transmission error of every sample of the hunting
+    /// period from the spur LTCA ([`crate::cylindrical::ltca_hunting`]).
+    Ltca,
 }
 
 /// $k_m(t)$ and $e(t)$ over the hunting-tooth period.
@@ -71,6 +80,17 @@ pub struct MeshExcitation {
     pub mesh_errors: Vec<f64>,
     /// The source of `cycle_stiffness`.
     pub source: StiffnessSource,
+    /// $k_m$ (N/mm) and $e$ (mm) of every sample of the period when they change from
+    /// cycle to cycle ([`StiffnessSource::Ltca`]); they then take the place of
+    /// `cycle_stiffness` and `mesh_errors` (which hold the period's cycle means).
+    pub samples: Option<PeriodSamples>,
+}
+
+/// $k_m$ and $e$ sample by sample over the hunting period.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PeriodSamples {
+    pub stiffness: Vec<f64>,
+    pub error: Vec<f64>,
 }
 
 fn check(reason: String) -> Error {
@@ -111,7 +131,49 @@ impl MeshExcitation {
             cycle_stiffness,
             mesh_errors: vec![0.0; meshes],
             source,
+            samples: None,
         })
+    }
+
+    /// $k_m$ and the unloaded transmission error $e = r_{b1}\theta_0$ of every sample
+    /// of the spur LTCA over the hunting period (pitch errors and wear included):
+    /// $n_s$ is the LTCA's positions per mesh cycle, sample $(c, n)$ of the LTCA at
+    /// $t = (c + n/n_s) T_m$. Its cycle $c$ holds the teeth $(c \bmod z_1, c \bmod z_2)$
+    /// as here.
+    ///
+    /// # Errors
+    /// [`Error::Check`] when the LTCA does not cover the whole hunting period or a
+    /// stiffness is not positive.
+    pub fn from_hunting_ltca(ltca: &HuntingLtca) -> Result<Self, Error> {
+        let n_s = ltca.positions_per_mesh;
+        let teeth = ltca.teeth.map(|z| z as u32);
+        let stiffness: Vec<f64> = ltca.samples.iter().map(|s| s.mesh_stiffness).collect();
+        let error: Vec<f64> = ltca.samples.iter().map(|s| s.unloaded_te).collect();
+        let mut cycle = vec![0.0; n_s];
+        for (i, k) in stiffness.iter().enumerate() {
+            cycle[i % n_s] += k;
+        }
+        let mut exc = Self::new(teeth, cycle, StiffnessSource::Ltca)?;
+        let meshes = exc.meshes();
+        if stiffness.len() != meshes * n_s {
+            return Err(check(format!(
+                "the LTCA holds {} samples, the hunting period {meshes} x {n_s}",
+                stiffness.len()
+            )));
+        }
+        if let Some(k) = stiffness.iter().find(|k| !(k.is_finite() && **k > 0.0)) {
+            return Err(check(format!(
+                "the LTCA mesh stiffness must be positive and finite, got {k} N/mm"
+            )));
+        }
+        exc.cycle_stiffness
+            .iter_mut()
+            .for_each(|k| *k /= meshes as f64);
+        for (c, e) in exc.mesh_errors.iter_mut().enumerate() {
+            *e = error[c * n_s..(c + 1) * n_s].iter().sum::<f64>() / n_s as f64;
+        }
+        exc.samples = Some(PeriodSamples { stiffness, error });
+        Ok(exc)
     }
 
     /// A constant $k_m$ (N/mm) for `teeth`.
@@ -198,10 +260,15 @@ impl MeshExcitation {
                 "the pitch-error scale must be finite, got {scale}"
             )));
         }
+        if self.samples.is_some() {
+            return Err(check(
+                "the LTCA excitation already holds its pitch errors".into(),
+            ));
+        }
         let c = scale * normal_factor(alpha_t, beta_b);
         let (e1, e2) = (gear1.cumulative(), gear2.cumulative());
         for (j, e) in self.mesh_errors.iter_mut().enumerate() {
-            *e = c * (e1[j % e1.len()] + e2[j % e2.len()]);
+            *e = c * (-e1[j % e1.len()] + e2[j % e2.len()]);
         }
         Ok(self)
     }
@@ -218,12 +285,18 @@ impl MeshExcitation {
 
     /// $k_m$ at sample `n` (taken modulo the period), N/mm.
     pub fn stiffness(&self, n: usize) -> f64 {
-        self.cycle_stiffness[n % self.samples_per_mesh]
+        match &self.samples {
+            Some(p) => p.stiffness[n % p.stiffness.len()],
+            None => self.cycle_stiffness[n % self.samples_per_mesh],
+        }
     }
 
     /// $e$ at sample `n` (taken modulo the period), mm.
     pub fn error(&self, n: usize) -> f64 {
-        self.mesh_errors[(n / self.samples_per_mesh) % self.meshes()]
+        match &self.samples {
+            Some(p) => p.error[n % p.error.len()],
+            None => self.mesh_errors[(n / self.samples_per_mesh) % self.meshes()],
+        }
     }
 
     /// Mean of $k_m$ over a mesh cycle, N/mm.

@@ -1,0 +1,127 @@
+//! The geared rotor driven by the spur LTCA over the hunting period (seed 000's 28/56
+//! pair and rotor; issue 9): the excitation is the LTCA sample by sample; without
+//! pitch errors the DTE spectrum holds f_m and its harmonics only, with them lines at
+//! the shaft orders (f_ht = f_s2, f_ap = f_s1 for 28/56) and sidebands f_m +- f_s, and
+//! a larger dynamic load coefficient.
+
+use facegear::cylindrical::ltca::{SpurContactModel, SpurLtcaOptions};
+use facegear::cylindrical::ltca_hunting::{HuntingLtca, HuntingSetup};
+use facegear::excitation::HuntingTooth;
+use facegear::excitation::pitch_error::{PitchDeviations, PitchTolerance, transverse_angles};
+use facegear::gear_data::CylindricalPair;
+use facegear::rotor::{
+    ForcedResponse, GearedRotor, MeshExcitation, ResponseSettings, forced_response,
+};
+use facegear::signal::{Detrend, Window, amplitude_spectrum};
+use std::path::Path;
+use std::sync::OnceLock;
+
+/// LTCA positions per mesh cycle (the rotor's samples per mesh).
+const POSITIONS: usize = 16;
+
+struct Run {
+    ideal: HuntingLtca,
+    pitched: HuntingLtca,
+}
+
+fn run() -> &'static Run {
+    static RUN: OnceLock<Run> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("geometry/spur-28-56-seed.toml");
+        let pair = CylindricalPair::from_file(&path).unwrap();
+        let mut model = SpurContactModel::new(&pair, &SpurLtcaOptions::default()).unwrap();
+        let setup = HuntingSetup::new(&mut model, POSITIONS).unwrap();
+        let ideal = setup
+            .solve(&model, &setup.ideal_gaps(), setup.meshes)
+            .unwrap();
+        let sets = [(28, 1), (56, 2)].map(|(z, seed)| {
+            let tol = PitchTolerance::iso1328_2013(6, 4.0 * f64::from(z), 4.0).unwrap();
+            PitchDeviations::generate(z as usize, &tol, seed).unwrap()
+        });
+        let (alpha_t, beta_b) = transverse_angles(20f64.to_radians(), 0.0);
+        let gaps = setup
+            .ideal_gaps()
+            .with_pitch([&sets[0], &sets[1]], alpha_t, beta_b, 1.0)
+            .unwrap();
+        let pitched = setup.solve(&model, &gaps, setup.meshes).unwrap();
+        Run { ideal, pitched }
+    })
+}
+
+fn respond(exc: &MeshExcitation) -> ForcedResponse {
+    forced_response(&GearedRotor::seed_000(), exc, &ResponseSettings::seed_000()).unwrap()
+}
+
+#[test]
+fn the_excitation_is_the_ltca_sample_by_sample() {
+    let r = run();
+    let exc = MeshExcitation::from_hunting_ltca(&r.pitched).unwrap();
+    assert_eq!(exc.meshes(), 56);
+    assert_eq!(exc.period_samples(), 56 * POSITIONS);
+    for (n, s) in r.pitched.samples.iter().enumerate() {
+        assert_eq!(exc.stiffness(n), s.mesh_stiffness);
+        assert_eq!(exc.error(n), s.unloaded_te);
+        // Periodic over the hunting period.
+        assert_eq!(exc.stiffness(n + exc.period_samples()), s.mesh_stiffness);
+    }
+    // A part of the period is refused.
+    let mut part = r.pitched.clone();
+    part.samples.truncate(10 * POSITIONS);
+    let e = MeshExcitation::from_hunting_ltca(&part)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("hunting period"), "{e}");
+}
+
+#[test]
+fn pitch_errors_add_shaft_orders_and_sidebands_to_the_dte_spectrum() {
+    let r = run();
+    let h = HuntingTooth::new(28, 56, 2865.0).unwrap();
+    let clean = respond(&MeshExcitation::from_hunting_ltca(&r.ideal).unwrap());
+    let s = amplitude_spectrum(
+        &clean.dte,
+        clean.sample_rate_hz,
+        Window::Rectangular,
+        Detrend::Mean,
+    )
+    .unwrap();
+    assert!((s.resolution / h.f_ht_hz - 1.0).abs() < 1e-12);
+    let fm = s.amplitudes[56];
+    for (k, a) in s.amplitudes.iter().enumerate().skip(1) {
+        if k % 56 != 0 {
+            assert!(
+                *a < 1e-6 * fm,
+                "no pitch errors, bin {k}: {a} against f_m {fm}"
+            );
+        }
+    }
+    let rough = respond(&MeshExcitation::from_hunting_ltca(&r.pitched).unwrap());
+    let s = amplitude_spectrum(
+        &rough.dte,
+        rough.sample_rate_hz,
+        Window::Rectangular,
+        Detrend::Mean,
+    )
+    .unwrap();
+    let fm_e = s.amplitude_at(h.f_m_hz);
+    eprintln!(
+        "LTCA excitation: DLC {:.4} without, {:.4} with pitch errors; DTE rms {:.3} / {:.3} um",
+        clean.dynamic_load_coefficient,
+        rough.dynamic_load_coefficient,
+        clean.dte_rms() * 1e3,
+        rough.dte_rms() * 1e3
+    );
+    for (name, f) in [
+        ("f_s2 = f_ht", h.f_s2_hz),
+        ("f_s1 = f_ap", h.f_s1_hz),
+        ("f_m - f_s1", h.f_m_hz - h.f_s1_hz),
+        ("f_m + f_s1", h.f_m_hz + h.f_s1_hz),
+        ("f_m - f_s2", h.f_m_hz - h.f_s2_hz),
+        ("f_m + f_s2", h.f_m_hz + h.f_s2_hz),
+    ] {
+        let a = s.amplitudes[(f / s.resolution).round() as usize];
+        eprintln!("  {name} = {f:.3} Hz: {a:.3e} mm ({:.3e} of f_m)", a / fm_e);
+        assert!(a > 1e-4 * fm, "{name}: {a}");
+    }
+    assert!(rough.dynamic_load_coefficient > clean.dynamic_load_coefficient);
+}
