@@ -12,7 +12,7 @@ pub const PRESSURE_ANGLE_RANGE_DEG: (f64, f64) = (10.0, 35.0);
 pub const SHAFT_ANGLE_RANGE_DEG: (f64, f64) = (30.0, 150.0);
 
 /// A value as written in messages: exponent form for very small or large magnitudes.
-fn shown(v: f64) -> String {
+pub(crate) fn shown(v: f64) -> String {
     if v != 0.0 && v.is_finite() && (v.abs() < 1e-3 || v.abs() >= 1e6) {
         format!("{v:e}")
     } else {
