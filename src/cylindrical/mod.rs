@@ -21,6 +21,7 @@ pub mod foundation;
 pub mod gearing;
 pub mod iso;
 pub mod ltca;
+pub mod pair_errors;
 pub mod potential_energy;
 pub mod ross;
 pub mod section;
