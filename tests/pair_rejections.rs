@@ -718,3 +718,416 @@ fn dynamics_table_is_optional_and_checked() {
         other => panic!("expected Invalid on dynamics.mesh_stiffness, got {other:?}"),
     }
 }
+
+// ---------------------------------------------------------------- cylindrical pair file:
+// pitch errors, flank modifications, lubrication, wear threshold (issue 8)
+
+mod cylindrical_pair_data {
+    use super::ORIGIN;
+    use facegear::cylindrical::pair_errors::{
+        ProfileModification, lubricant, modification, pair_composite_roughness, pitch_deviations,
+    };
+    use facegear::excitation::pitch_error::{PitchDeviations, PitchTolerance};
+    use facegear::gear_data::cylindrical::{GearIndex, PitchErrorSource};
+    use facegear::gear_data::{CylindricalPair, PairError};
+    use std::path::Path;
+
+    /// The spur seed pair's text (`geometry/spur-28-56-seed.toml`).
+    const SPUR: &str = include_str!("../geometry/spur-28-56-seed.toml");
+    /// Its gear 1 pitch-error table, as written.
+    const GEAR1_PITCH: &str = "[gear1.pitch_errors]\niso_class = 6\nseed = 1\n";
+
+    /// The spur seed text with `from` (exactly once) replaced by `to`.
+    #[track_caller]
+    fn edited(from: &str, to: &str) -> String {
+        assert_eq!(
+            SPUR.matches(from).count(),
+            1,
+            "the edit anchor {from:?} must occur exactly once in the spur seed pair"
+        );
+        SPUR.replacen(from, to, 1)
+    }
+
+    #[track_caller]
+    fn accepted(text: &str) -> CylindricalPair {
+        CylindricalPair::from_toml_str(text, ORIGIN)
+            .unwrap_or_else(|e| panic!("expected the pair to be accepted, got: {e}"))
+    }
+
+    /// `text` must be rejected with `PairError::Invalid` on `field`, `value` written
+    /// back and a reason containing `reason`, all three in the message.
+    #[track_caller]
+    fn assert_invalid(text: &str, field: &str, value: &str, reason: &str) {
+        let err = match CylindricalPair::from_toml_str(text, ORIGIN) {
+            Err(e) => e,
+            Ok(_) => panic!("expected `{field}` to be rejected, the pair was accepted"),
+        };
+        match &err {
+            PairError::Invalid {
+                field: f,
+                value: v,
+                reason: r,
+            } => {
+                assert_eq!(*f, field, "wrong field in {err}");
+                assert_eq!(v, value, "wrong value in {err}");
+                assert!(r.contains(reason), "reason {r:?} lacks {reason:?}");
+            }
+            other => panic!("expected PairError::Invalid on `{field}`, got {other:?}"),
+        }
+        let msg = err.to_string();
+        assert!(msg.contains(&format!("`{field}` = {value}")), "{msg}");
+        assert!(msg.contains(reason), "{msg}");
+    }
+
+    /// ISO 1328-1:2013, 5.2.3 rounding (µm), written out again for the test.
+    fn round_um(v: f64) -> f64 {
+        if v > 10.0 {
+            v.round()
+        } else if v >= 5.0 {
+            (v * 2.0).round() / 2.0
+        } else {
+            (v * 10.0).round() / 10.0
+        }
+    }
+
+    /// $(f_{pT}, F_{pT})$ in µm, ISO 1328-1:2013 eqs. (5), (6), rounded.
+    fn iso_tolerances_um(class: i32, d: f64, m: f64) -> (f64, f64) {
+        let step = 2f64.sqrt().powi(class - 5);
+        (
+            round_um((0.001 * d + 0.4 * m + 5.0) * step),
+            round_um((0.002 * d + 0.55 * d.sqrt() + 0.7 * m + 12.0) * step),
+        )
+    }
+
+    #[test]
+    fn every_cylindrical_pair_file_still_parses() {
+        let geometry = Path::new(env!("CARGO_MANIFEST_DIR")).join("geometry");
+        for name in [
+            "hcr-32-25-seed.toml",
+            "ross-62-62.toml",
+            "spur-28-56-seed.toml",
+        ] {
+            let pair = CylindricalPair::from_file(&geometry.join(name))
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            for g in [GearIndex::Gear1, GearIndex::Gear2] {
+                assert_eq!(modification(&pair, g), ProfileModification::default());
+            }
+            if name != "spur-28-56-seed.toml" {
+                assert!(pair.gear1.pitch_errors.is_none() && pair.gear2.pitch_errors.is_none());
+                assert!(pitch_deviations(&pair, GearIndex::Gear1).unwrap().is_none());
+                assert!(pair.lubrication.is_none());
+            }
+        }
+        CylindricalPair::default_pair().unwrap();
+    }
+
+    #[test]
+    fn spur_seed_pair_reads_its_pitch_classes_lubrication_and_wear() {
+        let pair = accepted(SPUR);
+        assert_eq!(
+            pair.pitch_error_source(GearIndex::Gear1),
+            Some(PitchErrorSource::Iso1328 { class: 6, seed: 1 })
+        );
+        assert_eq!(
+            pair.pitch_error_source(GearIndex::Gear2),
+            Some(PitchErrorSource::Iso1328 { class: 6, seed: 2 })
+        );
+        // k_w0 = 1e-18 m^2/N = 1e-12 mm^2/N; threshold 2 um = 0.002 mm.
+        let k = pair.wear_coefficient().unwrap();
+        assert!((k - 1e-12).abs() <= 1e-27, "{k}");
+        assert!((pair.wear_threshold() - 0.002).abs() <= 1e-18);
+        // The written-out lubrication table equals the defaults.
+        assert_eq!(pair.lubrication, Some(Default::default()));
+        // Without the table, the seeds default per gear (1 and 2).
+        let text = edited("iso_class = 6\nseed = 2\n", "iso_class = 6\n");
+        assert_eq!(
+            accepted(&text).pitch_error_source(GearIndex::Gear2),
+            Some(PitchErrorSource::Iso1328 { class: 6, seed: 2 })
+        );
+    }
+
+    #[test]
+    fn spur_seed_pair_generates_deviations_within_iso_class_6() {
+        let pair = accepted(SPUR);
+        // z 28 / 56, m_n 4 mm, beta 0: d = 112 / 224 mm. Hand values: f_pT 9.492 ->
+        // 9.5 um, F_pT 29.479 -> 29 um; f_pT 9.651 -> 9.5 um, F_pT 33.205 -> 33 um.
+        for (gear, z, d, hand) in [
+            (GearIndex::Gear1, 28, 112.0, (9.5, 29.0)),
+            (GearIndex::Gear2, 56, 224.0, (9.5, 33.0)),
+        ] {
+            let (f_pt, cap_f_pt) = iso_tolerances_um(6, d, 4.0);
+            assert_eq!((f_pt, cap_f_pt), hand);
+            let p = pitch_deviations(&pair, gear).unwrap().unwrap();
+            assert_eq!(p.teeth(), z);
+            assert_eq!(p.cumulative()[0], 0.0, "tooth 0 is the datum");
+            let single = p.single();
+            assert!(single.iter().sum::<f64>().abs() < 1e-12, "pitches close");
+            let max_single_um = single.iter().fold(0.0_f64, |m, f| m.max(f.abs())) * 1e3;
+            let range_um = p.range() * 1e3;
+            assert!(max_single_um <= f_pt + 1e-9, "{max_single_um} > {f_pt}");
+            assert!(range_um <= cap_f_pt + 1e-9, "{range_um} > {cap_f_pt}");
+            // At the limit of the class: one bound met.
+            assert!(
+                (max_single_um - f_pt).abs() < 1e-9 || (range_um - cap_f_pt).abs() < 1e-9,
+                "neither bound reached: {max_single_um} / {range_um}"
+            );
+            // Reproducible, and the file's seed is the one used.
+            assert_eq!(pitch_deviations(&pair, gear).unwrap().unwrap(), p);
+            let tol = PitchTolerance::iso1328_2013(6, d, 4.0).unwrap();
+            let seed = if gear == GearIndex::Gear1 { 1 } else { 2 };
+            assert_eq!(PitchDeviations::generate(z, &tol, seed).unwrap(), p);
+        }
+    }
+
+    #[test]
+    fn measured_pitch_list_round_trips_in_mm_from_tooth_0() {
+        let um: Vec<f64> = (0..28)
+            .map(|k| 1.5 + 4.0 * (0.7 * f64::from(k)).sin())
+            .collect();
+        let list: Vec<String> = um.iter().map(|v| format!("{v:?}")).collect();
+        let text = edited(
+            GEAR1_PITCH,
+            &format!(
+                "[gear1.pitch_errors]\ncumulative_um = [{}]\n",
+                list.join(", ")
+            ),
+        );
+        let pair = accepted(&text);
+        let p = pitch_deviations(&pair, GearIndex::Gear1).unwrap().unwrap();
+        assert_eq!(p.teeth(), 28);
+        for (k, (got, v)) in p.cumulative().iter().zip(&um).enumerate() {
+            let want = (v - um[0]) * 1e-3;
+            assert!((got - want).abs() <= 1e-15, "tooth {k}: {got} != {want}");
+        }
+        // Gear 2 keeps its generated set.
+        assert_eq!(
+            pitch_deviations(&pair, GearIndex::Gear2)
+                .unwrap()
+                .unwrap()
+                .teeth(),
+            56
+        );
+    }
+
+    #[test]
+    fn pitch_errors_with_both_or_neither_source_are_rejected() {
+        let both = edited(
+            GEAR1_PITCH,
+            &format!(
+                "[gear1.pitch_errors]\niso_class = 6\ncumulative_um = [{}]\n",
+                ["0.0"; 28].join(", ")
+            ),
+        );
+        assert_invalid(
+            &both,
+            "gear1.pitch_errors",
+            "both cumulative_um and iso_class",
+            "exactly one of cumulative_um",
+        );
+        let neither = edited("iso_class = 6\nseed = 2\n", "");
+        assert_invalid(
+            &neither,
+            "gear2.pitch_errors",
+            "neither cumulative_um nor iso_class",
+            "exactly one of cumulative_um",
+        );
+    }
+
+    #[test]
+    fn measured_pitch_list_of_the_wrong_length_or_not_finite_is_rejected() {
+        let short = edited(
+            GEAR1_PITCH,
+            &format!(
+                "[gear1.pitch_errors]\ncumulative_um = [{}]\n",
+                ["1.0"; 27].join(", ")
+            ),
+        );
+        assert_invalid(
+            &short,
+            "gear1.pitch_errors.cumulative_um",
+            "27 values",
+            "one value per tooth, gear1.teeth = 28",
+        );
+        let mut values = vec!["0.5"; 28];
+        values[3] = "inf";
+        let infinite = edited(
+            GEAR1_PITCH,
+            &format!(
+                "[gear1.pitch_errors]\ncumulative_um = [{}]\n",
+                values.join(", ")
+            ),
+        );
+        assert_invalid(
+            &infinite,
+            "gear1.pitch_errors.cumulative_um",
+            "inf",
+            "entry 3 (tooth 3) must be a finite number",
+        );
+        let with_seed = edited(
+            GEAR1_PITCH,
+            &format!(
+                "[gear1.pitch_errors]\nseed = 4\ncumulative_um = [{}]\n",
+                ["0.5"; 28].join(", ")
+            ),
+        );
+        assert_invalid(
+            &with_seed,
+            "gear1.pitch_errors.seed",
+            "4",
+            "only used with iso_class",
+        );
+    }
+
+    #[test]
+    fn pitch_class_outside_1_to_11_or_the_standards_range_is_rejected() {
+        for class in ["0", "12"] {
+            let text = edited(
+                "iso_class = 6\nseed = 2\n",
+                &format!("iso_class = {class}\nseed = 2\n"),
+            );
+            assert_invalid(
+                &text,
+                "gear2.pitch_errors.iso_class",
+                class,
+                "ISO 1328-1:2013 flank tolerance class 1 to 11",
+            );
+        }
+        // m_n 0.4 mm is below ISO 1328-1's 0.5 mm.
+        let text = edited("module_mm = 4.0", "module_mm = 0.4");
+        assert_invalid(
+            &text,
+            "gear1.pitch_errors.iso_class",
+            "6",
+            "range of application: pair.module_mm = 0.4 is outside 0.5 to 70 mm",
+        );
+        // An unknown key in the table is a parse error naming it.
+        let text = edited(
+            GEAR1_PITCH,
+            "[gear1.pitch_errors]\niso_class = 6\ngrade = 6\n",
+        );
+        match CylindricalPair::from_toml_str(&text, ORIGIN) {
+            Err(PairError::Parse { message, .. }) => {
+                assert!(message.contains("grade"), "{message}")
+            }
+            other => panic!("expected a parse error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn bad_flank_modifications_are_rejected_naming_the_field() {
+        let with = |body: &str| format!("{SPUR}\n[gear2.modification]\n{body}\n");
+        assert_invalid(
+            &with("tip_relief_um = -1.0\ntip_relief_length_mm = 2.0"),
+            "gear2.modification.tip_relief_um",
+            "-1",
+            "must be zero or a positive finite number",
+        );
+        assert_invalid(
+            &with("tip_relief_um = 10.0"),
+            "gear2.modification.tip_relief_length_mm",
+            "missing",
+            "is needed with tip_relief_um > 0",
+        );
+        assert_invalid(
+            &with("tip_relief_um = 10.0\ntip_relief_length_mm = 0.0"),
+            "gear2.modification.tip_relief_length_mm",
+            "0",
+            "must be a positive finite number",
+        );
+        assert_invalid(
+            &with("crowning_um = -2.0"),
+            "gear2.modification.crowning_um",
+            "-2",
+            "must be zero or a positive finite number",
+        );
+    }
+
+    #[test]
+    fn flank_modification_relief_at_hand_computed_points() {
+        let text = format!(
+            "{SPUR}\n[gear1.modification]\ntip_relief_um = 12.0\ntip_relief_length_mm = 3.0\ncrowning_um = 6.0\n"
+        );
+        let pair = accepted(&text);
+        let m = modification(&pair, GearIndex::Gear1);
+        assert_eq!(
+            m,
+            ProfileModification {
+                tip_relief: 0.012,
+                tip_relief_length: 3.0,
+                crowning: 0.006
+            }
+        );
+        assert_eq!(
+            modification(&pair, GearIndex::Gear2),
+            ProfileModification::default()
+        );
+        let b = pair.pair.face_width_mm; // 40 mm
+        let near = |a: f64, e: f64| assert!((a - e).abs() <= 1e-15, "{a} != {e}");
+        near(m.relief(0.0, 20.0, b), 0.012); // tip end, mid-face
+        near(m.relief(-1.0, 20.0, b), 0.012); // clamped at d = 0
+        near(m.relief(1.0, 20.0, b), 0.008); // 12 (1 - 1/3)
+        near(m.relief(2.25, 20.0, b), 0.003); // 12 (1 - 0.75)
+        near(m.relief(3.0, 20.0, b), 0.0);
+        near(m.relief(10.0, 20.0, b), 0.0);
+        near(m.relief(10.0, 0.0, b), 0.006); // face edges: C_b
+        near(m.relief(10.0, 40.0, b), 0.006);
+        near(m.relief(10.0, 30.0, b), 0.0015); // 6 (0.5)^2
+        near(m.relief(1.5, 5.0, b), 0.006 + 0.006 * 0.5625); // 6 + 6 (0.75)^2
+    }
+
+    #[test]
+    fn lubrication_defaults_in_internal_units_and_checks() {
+        // hcr-32-25 has no [lubrication] table: the defaults.
+        let hcr = CylindricalPair::default_pair().unwrap();
+        assert!(hcr.lubrication.is_none());
+        for pair in [hcr, accepted(SPUR)] {
+            let (lub, rq) = lubricant(&pair);
+            // 0.023 Pa s = 2.3e-8 MPa s; 20 /GPa = 0.02 /MPa; 0.4 um = 4e-4 mm.
+            assert!((lub.viscosity - 2.3e-8).abs() <= 1e-22, "{}", lub.viscosity);
+            assert!((lub.pressure_viscosity - 0.02).abs() <= 1e-16);
+            assert!((rq[0] - 4e-4).abs() <= 1e-18 && (rq[1] - 4e-4).abs() <= 1e-18);
+            let r = pair_composite_roughness(&pair);
+            assert!((r - 4e-4 * 2f64.sqrt()).abs() <= 1e-18, "{r}");
+            assert!((pair.wear_threshold() - 0.002).abs() <= 1e-18);
+        }
+        // A partial table keeps the other defaults.
+        let text = edited("gear2_roughness_rq_um = 0.4\n", "");
+        let text = text.replace("gear1_roughness_rq_um = 0.4", "gear1_roughness_rq_um = 0.8");
+        let (_, rq) = lubricant(&accepted(&text));
+        assert!((rq[0] - 8e-4).abs() <= 1e-18 && (rq[1] - 4e-4).abs() <= 1e-18);
+        // Bad values name their field.
+        assert_invalid(
+            &edited(
+                "dynamic_viscosity_pa_s = 0.023",
+                "dynamic_viscosity_pa_s = 0.0",
+            ),
+            "lubrication.dynamic_viscosity_pa_s",
+            "0",
+            "must be a positive finite number",
+        );
+        assert_invalid(
+            &edited(
+                "pressure_viscosity_per_gpa = 20.0",
+                "pressure_viscosity_per_gpa = -20.0",
+            ),
+            "lubrication.pressure_viscosity_per_gpa",
+            "-20",
+            "must be a positive finite number",
+        );
+        assert_invalid(
+            &edited("gear2_roughness_rq_um = 0.4", "gear2_roughness_rq_um = nan"),
+            "lubrication.gear2_roughness_rq_um",
+            "NaN",
+            "must be a positive finite number",
+        );
+        assert_invalid(
+            &edited("threshold_um = 2.0", "threshold_um = 0.0"),
+            "wear.threshold_um",
+            "0",
+            "must be a positive finite number",
+        );
+        // [wear] without threshold_um: the 2 um default.
+        let pair = accepted(&edited("threshold_um = 2.0\n", ""));
+        assert!((pair.wear_threshold() - 0.002).abs() <= 1e-18);
+    }
+}
