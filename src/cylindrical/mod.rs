@@ -22,6 +22,7 @@ pub mod gearing;
 pub mod iso;
 pub mod ltca;
 pub mod ltca_hunting;
+pub mod pair_errors;
 pub mod potential_energy;
 pub mod ross;
 pub mod section;
