@@ -170,3 +170,34 @@ fn single_contact_unloaded_error_is_the_pitch_gap_of_the_hunting_teeth() {
     }
     assert!(checked >= 56);
 }
+
+#[test]
+fn a_long_deep_tip_relief_leaves_one_loaded_pair_and_keeps_single_contact() {
+    use facegear::cylindrical::spur_life::SpurLife;
+    let mut pair = pair();
+    let gearing = facegear::cylindrical::CylindricalGearing::try_new(&pair).unwrap();
+    // Relief of the driving gear's tip over the whole double-contact zone, at least
+    // 1000 x 0.2 / 8.4 = 24 um there, more than the elastic approach (about 17 um):
+    // the pair near the end of the path never touches while another is in contact.
+    let length = gearing.s_end - gearing.s_start - gearing.base_pitch + 0.2;
+    let text = toml::to_string(&pair).unwrap().replace(
+        "[gear2]",
+        &format!(
+            "[gear1.modification]\ntip_relief_um = 1000.0\ntip_relief_length_mm = {length}\n\n[gear2]"
+        ),
+    );
+    pair = CylindricalPair::from_toml_str(&text, "relieved pair").unwrap();
+    let life = SpurLife::new(&pair, &SpurLtcaOptions::default(), POSITIONS, 0.0).unwrap();
+    let relieved = life.setup.solve(&life.model, &life.gaps, 1).unwrap();
+    let r = run();
+    for s in &relieved.samples {
+        assert_eq!(s.loaded_pairs(), 1, "position {}", s.position);
+        let ideal = r.single_cycle[s.position];
+        let ideal_pairs = r.ideal.samples[s.position].loaded_pairs();
+        if ideal_pairs == 1 {
+            assert!((s.mesh_stiffness - ideal).abs() < 1e-9 * ideal);
+        } else {
+            assert!(s.mesh_stiffness < 0.8 * ideal, "position {}", s.position);
+        }
+    }
+}

@@ -17,7 +17,7 @@
 //! **Gaps.** For the candidate points of pair $(i_1, i_2)$ at the path point $s$
 //! (distance from $T_1$ along the line of action) the rigid gap of the ideal involutes
 //! $g^0 = s_2 - s_1$ is increased by
-//! $$\Delta g = e_1(i_1) + e_2(i_2) + h_1(i_1, s) + h_2(i_2, s),$$
+//! $$\Delta g = e_1(i_1) + e_2(i_2) + h_1(i_1, s) + h_2(i_2, s) + \delta_1 + \delta_2,$$
 //! - $e_k$, the pitch deviations on the line of action ([`ToothGaps::from_pitch`]):
 //!   $F_{pk}$ positive when tooth $k$ lies *ahead* of its nominal place in its own sense of
 //!   rotation; the driving gear's loaded flank then leads into the mate (the gap shrinks,
@@ -26,7 +26,12 @@
 //!   $E = f\cos\alpha_t\cos\beta_b$;
 //! - $h_k$, the wear depth of that tooth at that profile point: the wear removes material
 //!   along the flank normal, which at the contact of involutes lies along the line of
-//!   action (first order in $h$: the worn contact is kept on the line of action).
+//!   action (first order in $h$: the worn contact is kept on the line of action);
+//! - the flank modifications of both gears at the candidate's face coordinate $z$
+//!   ([`ProfileModification::relief`]: tip relief from each gear's tip end of the path,
+//!   $s_E$ for the driving gear and $s_A$ for the driven one, and lead crowning), also
+//!   taken along the line of action.
+
 //!
 //! Pairs whose ideal contact lies outside the path $s_A \le s \le s_E$ are not
 //! candidates (no corner contact off the line of action).
@@ -46,6 +51,7 @@
 use rayon::prelude::*;
 
 use super::ltca::{PositionSetup, SpurContactModel};
+use super::pair_errors::ProfileModification;
 use crate::excitation::hunting::gcd;
 use crate::excitation::pitch_error::{PitchDeviations, normal_factor};
 use crate::stiffness::StiffnessError;
@@ -58,6 +64,8 @@ pub struct ToothGaps {
     pub pitch: [Vec<f64>; 2],
     /// Wear depth per tooth (outer) and path grid point (inner) of each gear.
     pub wear: [Vec<Vec<f64>>; 2],
+    /// Tip relief and crowning of each gear's flanks (the same on every tooth).
+    pub modification: [ProfileModification; 2],
 }
 
 impl ToothGaps {
@@ -66,6 +74,7 @@ impl ToothGaps {
         Self {
             pitch: teeth.map(|z| vec![0.0; z]),
             wear: teeth.map(|z| vec![vec![0.0; grid]; z]),
+            modification: [ProfileModification::default(); 2],
         }
     }
 
@@ -357,6 +366,7 @@ impl HuntingSetup {
             self.teeth
                 .map(|z| (c as i64 + offset).rem_euclid(z as i64) as usize)
         };
+        let gearing = &model.gearing;
         let extra: Vec<f64> = setup
             .cands
             .iter()
@@ -364,7 +374,19 @@ impl HuntingSetup {
                 let p = &setup.pairs[cand.pair];
                 let [i1, i2] = teeth_of(p.offset);
                 let g = self.grid_of[n][cand.pair];
-                gaps.pitch[0][i1] + gaps.pitch[1][i2] + gaps.wear[0][i1][g] + gaps.wear[1][i2][g]
+                // Gear 1's tip meets the end of the path, gear 2's its start.
+                let relief =
+                    gaps.modification[0].relief(gearing.s_end - p.s, cand.z, gearing.face_width)
+                        + gaps.modification[1].relief(
+                            p.s - gearing.s_start,
+                            cand.z,
+                            gearing.face_width,
+                        );
+                gaps.pitch[0][i1]
+                    + gaps.pitch[1][i2]
+                    + gaps.wear[0][i1][g]
+                    + gaps.wear[1][i2][g]
+                    + relief
             })
             .collect();
         let r = model.solve_setup(setup, &extra)?;

@@ -26,6 +26,7 @@ pub mod pair_errors;
 pub mod potential_energy;
 pub mod ross;
 pub mod section;
+pub mod spur_life;
 pub mod wear;
 pub mod wear_life;
 
