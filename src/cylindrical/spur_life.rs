@@ -234,8 +234,8 @@ pub fn hunting_study(
             }
             let w = life.life(&variant, &[cycles], |_| {})?;
             let rep = &w.reports[0];
-            for k in 0..2 {
-                c_wear[k].push(non_uniformity(&rep.root_depth[k]));
+            for (c, root) in c_wear.iter_mut().zip(&rep.root_depth) {
+                c.push(non_uniformity(root));
             }
             progress(d * realizations + r + 1, total);
         }

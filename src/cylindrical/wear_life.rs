@@ -222,14 +222,14 @@ pub fn wear_life(
         return Err(invalid("cycles", "give at least one cycle count".into()));
     }
     for w in cycles.windows(2) {
-        if !(w[1] > w[0]) {
+        if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
             return Err(invalid(
                 "cycles",
                 format!("must be ascending, got {} then {}", w[0], w[1]),
             ));
         }
     }
-    if !(cycles[0].is_finite() && cycles[0] > 0.0) || !cycles[cycles.len() - 1].is_finite() {
+    if !(cycles[0].is_finite() && cycles[0] > 0.0 && cycles[cycles.len() - 1].is_finite()) {
         return Err(invalid(
             "cycles",
             format!("must be positive and finite, got {cycles:?}"),
@@ -275,8 +275,8 @@ pub fn wear_life(
                 target - done
             };
             let periods = step / per_period;
-            for k in 0..2 {
-                for (w, d) in gaps.wear[k].iter_mut().zip(&inc[k]) {
+            for (gear, inc) in gaps.wear.iter_mut().zip(&inc) {
+                for (w, d) in gear.iter_mut().zip(inc) {
                     for (h, dh) in w.iter_mut().zip(d) {
                         *h += dh * periods;
                     }
