@@ -225,7 +225,8 @@ fn seed_001_local_compliance_adds_its_closed_form_in_series() {
 }
 
 /// `facegear cylindrical ltca` writes the library's figures: summary keys, one CSV row
-/// per position, the PNG.
+/// per sample of the hunting period (56 mesh cycles, every one the single-cycle LTCA
+/// without pitch errors), the PNGs.
 #[test]
 fn the_ltca_command_writes_the_cycle() {
     let r = run();
@@ -234,7 +235,13 @@ fn the_ltca_command_writes_the_cycle() {
     let status = std::process::Command::new(env!("CARGO_BIN_EXE_facegear"))
         .args(["cylindrical", "ltca"])
         .arg(&pair)
-        .args(["--positions", &POSITIONS.to_string(), "--out"])
+        .args([
+            "--positions",
+            &POSITIONS.to_string(),
+            "--pitch-error-scale",
+            "0",
+            "--out",
+        ])
         .arg(&out)
         .status()
         .unwrap();
@@ -242,12 +249,16 @@ fn the_ltca_command_writes_the_cycle() {
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let key = |k: &str| summary[k].as_f64().unwrap();
-    assert!((key("km_mean_n_per_m") / (r.cycle.mean() * 1e3) - 1.0).abs() < 1e-12);
+    assert!((key("km_mean_n_per_m") / (r.cycle.mean() * 1e3) - 1.0).abs() < 1e-9);
     assert!((key("km_min_n_per_m") / (r.cycle.min() * 1e3) - 1.0).abs() < 1e-12);
     assert!((key("km_max_n_per_m") / (r.cycle.max() * 1e3) - 1.0).abs() < 1e-12);
-    assert_eq!(key("load_share_max"), r.cycle.load_share_max());
+    assert!((key("load_share_max") - r.cycle.load_share_max()).abs() < 1e-12);
+    assert!(key("km_spread_over_cycles_rel") < 1e-9);
+    assert_eq!(key("meshes"), 56.0);
     let csv = std::fs::read_to_string(out.join("ltca.csv")).unwrap();
-    assert_eq!(csv.lines().count(), POSITIONS + 1);
-    assert!(std::fs::metadata(out.join("ltca.png")).unwrap().len() > 1000);
+    assert_eq!(csv.lines().count(), 56 * POSITIONS + 1);
+    for png in ["ltca.png", "ste.png"] {
+        assert!(std::fs::metadata(out.join(png)).unwrap().len() > 1000);
+    }
     std::fs::remove_dir_all(&out).unwrap();
 }

@@ -40,6 +40,13 @@ pub const DEFAULT_CYLINDRICAL_PAIR_TOML: &str = include_str!("../../geometry/hcr
 pub const DEFAULT_CYLINDRICAL_PAIR_NAME: &str =
     "embedded default cylindrical pair (geometry/hcr-32-25-seed.toml)";
 
+/// Seed 000's spur pair with pitch errors and wear data (`geometry/spur-28-56-seed.toml`),
+/// embedded: the default of the spur LTCA, wear and rotor commands.
+pub const SPUR_SEED_PAIR_TOML: &str = include_str!("../../geometry/spur-28-56-seed.toml");
+
+/// Where the embedded spur pair came from, for messages.
+pub const SPUR_SEED_PAIR_NAME: &str = "embedded spur pair (geometry/spur-28-56-seed.toml)";
+
 /// Range of accepted helix angles (deg); 0 is a spur pair.
 pub const HELIX_ANGLE_RANGE_DEG: (f64, f64) = (0.0, 45.0);
 /// Range of accepted profile shift coefficients.
@@ -333,6 +340,11 @@ impl CylindricalPair {
     /// The embedded default pair (the HCR seed pair).
     pub fn default_pair() -> Result<Self, PairError> {
         Self::from_toml_str(DEFAULT_CYLINDRICAL_PAIR_TOML, DEFAULT_CYLINDRICAL_PAIR_NAME)
+    }
+
+    /// The embedded spur pair of seed 000 (28/56, pitch errors, wear data).
+    pub fn spur_seed_pair() -> Result<Self, PairError> {
+        Self::from_toml_str(SPUR_SEED_PAIR_TOML, SPUR_SEED_PAIR_NAME)
     }
 
     /// The gear `i`.
