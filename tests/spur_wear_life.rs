@@ -243,3 +243,53 @@ fn without_pitch_errors_every_tooth_wears_alike() {
     }
     assert!(rep.root_depth[0][0] > 0.0);
 }
+
+/// `facegear cylindrical wear` writes the life of the pair file: the summary lists of
+/// the library's life, one CSV row per tooth and count, the maps; c_wear 0 without
+/// pitch errors; bad cycle lists are refused before any work.
+#[test]
+fn the_wear_command_writes_the_life() {
+    use facegear::cylindrical::spur_life::SpurLife;
+    let out = std::env::temp_dir().join(format!("facegear-spur-wear-{}", std::process::id()));
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("geometry/spur-28-56-seed.toml");
+    let run_cli = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_facegear"))
+            .args(["cylindrical", "wear"])
+            .arg(&path)
+            .args(["--positions", "10", "--cycles", "5e7,1e8", "--out"])
+            .arg(&out)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let read = || -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+    };
+    assert!(run_cli(&[]).status.success());
+    let s = read();
+    let pair = pair();
+    let life = SpurLife::new(&pair, &SpurLtcaOptions::default(), 10, 1.0)
+        .unwrap()
+        .life(&pair, &[5e7, 1e8], |_| {})
+        .unwrap();
+    for (i, rep) in life.reports.iter().enumerate() {
+        assert_eq!(s["c_wear"][i].as_f64().unwrap(), rep.c_wear[0]);
+        assert_eq!(s["stages"][i].as_f64().unwrap(), rep.stages as f64);
+    }
+    let teeth = std::fs::read_to_string(out.join("teeth.csv")).unwrap();
+    assert_eq!(teeth.lines().count(), 1 + 2 * (28 + 56));
+    for png in ["wear_map.png", "root_wear.png", "km.png"] {
+        assert!(std::fs::metadata(out.join(png)).unwrap().len() > 1000);
+    }
+    assert!(run_cli(&["--no-pitch-error"]).status.success());
+    let s = read();
+    for i in 0..2 {
+        assert!(s["c_wear"][i].as_f64().unwrap() < 1e-12);
+        assert!(s["c_wear_driven"][i].as_f64().unwrap() < 1e-12);
+    }
+    let bad = run_cli(&["--cycles", "1e8,5e7"]);
+    assert!(!bad.status.success());
+    let e = String::from_utf8_lossy(&bad.stderr);
+    assert!(e.contains("cycles") && e.contains("ascending"), "{e}");
+    std::fs::remove_dir_all(&out).unwrap();
+}

@@ -14,6 +14,7 @@
 //! naming the failing field or step.
 
 mod cylindrical_report;
+mod cylindrical_wear_report;
 mod dynamics_report;
 mod geometry_report;
 mod hunting_report;
@@ -87,8 +88,12 @@ pub enum CylindricalCommand {
     Stiffness(CylindricalStiffnessArgs),
     /// Steady forced response of the geared rotor: DLC, DTE and its spectrum.
     Rotor(rotor_report::RotorArgs),
-    /// Loaded contact on FE meshes of both gears: k_m over a mesh cycle, load sharing.
+    /// Loaded contact on FE meshes of both gears over the hunting-tooth period: k_m,
+    /// STE, load sharing.
     Ltca(ltca_report::CylindricalLtcaArgs),
+    /// Tooth-by-tooth Archard wear over the life on the LTCA of the hunting-tooth
+    /// period (pitch errors, lubrication regime), with the hunting-tooth study.
+    Wear(cylindrical_wear_report::CylindricalWearArgs),
 }
 
 /// Arguments of `dynamics`.
@@ -583,6 +588,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
             CylindricalCommand::Stiffness(args) => cylindrical_report::run_stiffness(args),
             CylindricalCommand::Rotor(args) => rotor_report::run(args),
             CylindricalCommand::Ltca(args) => ltca_report::run_ltca(args),
+            CylindricalCommand::Wear(args) => cylindrical_wear_report::run(args),
         },
         Command::Sdof(args) => sdof_report::run_sdof(args),
     }

@@ -202,22 +202,11 @@ impl Kinematics {
     }
 }
 
-/// Runs the wear life of the pair in `model` from the gaps `initial` (pitch errors, no
-/// wear) and reports at `cycles` (ascending, positive; cycles of the counted gear).
-/// `positions` per mesh cycle for the LTCA.
+/// Checks reported cycle counts: at least one, positive, finite, ascending.
 ///
 /// # Errors
-/// For invalid parameters or cycle counts, more stages than `max_stages`, or a failed
-/// contact solve.
-pub fn wear_life(
-    model: &SpurContactModel,
-    setup: &HuntingSetup,
-    initial: &ToothGaps,
-    params: &WearLifeParams,
-    cycles: &[f64],
-    mut progress: impl FnMut(f64),
-) -> Result<WearLife, StiffnessError> {
-    params.check()?;
+/// [`StiffnessError::InvalidOption`] naming `cycles`.
+pub fn check_cycles(cycles: &[f64]) -> Result<(), StiffnessError> {
     if cycles.is_empty() {
         return Err(invalid("cycles", "give at least one cycle count".into()));
     }
@@ -235,6 +224,26 @@ pub fn wear_life(
             format!("must be positive and finite, got {cycles:?}"),
         ));
     }
+    Ok(())
+}
+
+/// Runs the wear life of the pair in `model` from the gaps `initial` (pitch errors, no
+/// wear) and reports at `cycles` (ascending, positive; cycles of the counted gear).
+/// `positions` per mesh cycle for the LTCA.
+///
+/// # Errors
+/// For invalid parameters or cycle counts, more stages than `max_stages`, or a failed
+/// contact solve.
+pub fn wear_life(
+    model: &SpurContactModel,
+    setup: &HuntingSetup,
+    initial: &ToothGaps,
+    params: &WearLifeParams,
+    cycles: &[f64],
+    mut progress: impl FnMut(f64),
+) -> Result<WearLife, StiffnessError> {
+    params.check()?;
+    check_cycles(cycles)?;
     let material = ContactMaterial {
         youngs_modulus: model.gearing.youngs_modulus,
         poisson_ratio: model.gearing.poisson_ratio,

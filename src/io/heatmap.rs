@@ -1,8 +1,9 @@
 //! Colour maps of a scalar over a structured 2-D grid (wear depth over a flank), as PNG.
 //!
-//! Each cell of the grid `x[i], y[j]` is filled with the colour of the mean of its four
-//! corner values on a perceptual blue-to-yellow ramp (viridis-like, linear
-//! interpolation between five anchor colours), with a colour bar.
+//! [`plot_heatmap_png`]: each cell of the grid `x[i], y[j]` is filled with the colour of
+//! the mean of its four corner values; [`plot_cell_map_png`]: one value per cell between
+//! given edges (per-tooth maps). Both on a perceptual blue-to-yellow ramp (viridis-like,
+//! linear interpolation between five anchor colours), with a colour bar.
 
 use super::IoError;
 use super::atomic::{commit_temp, temp_path_for};
@@ -28,7 +29,8 @@ fn ramp(s: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
-/// Writes a colour map of `values[j][i]` (at `x[i]`, `y[j]`) to `path` (atomic).
+/// Writes a colour map of `values[j][i]` (at `x[i]`, `y[j]`) to `path` (atomic): each
+/// cell takes the mean of its four corners.
 #[allow(clippy::too_many_arguments)]
 pub fn plot_heatmap_png(
     path: &Path,
@@ -40,14 +42,65 @@ pub fn plot_heatmap_png(
     y: &[f64],
     values: &[Vec<f64>],
 ) -> Result<(), IoError> {
+    check_grid(path, x, y, values, 0)?;
+    let cells: Vec<Vec<f64>> = (0..y.len() - 1)
+        .map(|j| {
+            (0..x.len() - 1)
+                .map(|i| {
+                    0.25 * (values[j][i]
+                        + values[j][i + 1]
+                        + values[j + 1][i]
+                        + values[j + 1][i + 1])
+                })
+                .collect()
+        })
+        .collect();
+    draw_cells(path, title, x_label, y_label, value_label, x, y, &cells)
+}
+
+/// Writes a map of cells to `path` (atomic): `cells[j][i]` fills the rectangle from
+/// `x_edges[i]` to `x_edges[i + 1]` and `y_edges[j]` to `y_edges[j + 1]` (one value per
+/// tooth and stage, say).
+#[allow(clippy::too_many_arguments)]
+pub fn plot_cell_map_png(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    value_label: &str,
+    x_edges: &[f64],
+    y_edges: &[f64],
+    cells: &[Vec<f64>],
+) -> Result<(), IoError> {
+    check_grid(path, x_edges, y_edges, cells, 1)?;
+    draw_cells(
+        path,
+        title,
+        x_label,
+        y_label,
+        value_label,
+        x_edges,
+        y_edges,
+        cells,
+    )
+}
+
+/// Checks a grid of `x.len() - less` by `y.len() - less` values.
+fn check_grid(
+    path: &Path,
+    x: &[f64],
+    y: &[f64],
+    values: &[Vec<f64>],
+    less: usize,
+) -> Result<(), IoError> {
     let fail = |reason: String| IoError::Plot {
         path: path.to_path_buf(),
         reason,
     };
     if x.len() < 2
         || y.len() < 2
-        || values.len() != y.len()
-        || values.iter().any(|r| r.len() != x.len())
+        || values.len() != y.len() - less
+        || values.iter().any(|r| r.len() != x.len() - less)
     {
         return Err(fail(format!(
             "grid of {} x {} points with {} rows of values: need at least 2 x 2 and matching sizes",
@@ -68,6 +121,24 @@ pub fn plot_heatmap_png(
     if !ensure_font_registered() {
         return Err(fail("the embedded font cannot be loaded".into()));
     }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn draw_cells(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    value_label: &str,
+    x: &[f64],
+    y: &[f64],
+    values: &[Vec<f64>],
+) -> Result<(), IoError> {
+    let fail = |reason: String| IoError::Plot {
+        path: path.to_path_buf(),
+        reason,
+    };
     let vmax = values.iter().flatten().fold(0.0_f64, |a, &b| a.max(b));
     let vmin = values
         .iter()
@@ -102,8 +173,7 @@ pub fn plot_heatmap_png(
         let mut cells = Vec::with_capacity((x.len() - 1) * (y.len() - 1));
         for j in 0..y.len() - 1 {
             for i in 0..x.len() - 1 {
-                let v = 0.25
-                    * (values[j][i] + values[j][i + 1] + values[j + 1][i] + values[j + 1][i + 1]);
+                let v = values[j][i];
                 cells.push(Rectangle::new(
                     [(x[i], y[j]), (x[i + 1], y[j + 1])],
                     ramp((v - vmin) / span).filled(),
