@@ -125,3 +125,77 @@ fn pitch_errors_add_shaft_orders_and_sidebands_to_the_dte_spectrum() {
     }
     assert!(rough.dynamic_load_coefficient > clean.dynamic_load_coefficient);
 }
+
+/// `facegear cylindrical rotor --cycles`: the dynamic load coefficient per wear state
+/// on the LTCA of the worn teeth. Seed 000 (figure 10): running-in first lowers it,
+/// severe wear then raises it, and the model without pitch errors (the seed's
+/// traditional model) gives it lower.
+#[test]
+fn the_rotor_command_follows_the_dynamic_load_over_the_wear_life() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut dlc = Vec::new();
+    for scale in ["1", "0"] {
+        let out = tmp.path().join(format!("rotor-{scale}"));
+        let run = std::process::Command::new(env!("CARGO_BIN_EXE_facegear"))
+            .args(["cylindrical", "rotor", "--samples-per-mesh", "16"])
+            .args(["--cycles", "2e7,4e8", "--pitch-error-scale", scale, "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        let list = |k: &str| -> Vec<f64> {
+            json[k]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect()
+        };
+        assert_eq!(list("cycles"), vec![0.0, 2e7, 4e8]);
+        let c_wear = list("c_wear");
+        assert_eq!(c_wear[0], 0.0);
+        if scale == "0" {
+            assert!(c_wear.iter().all(|c| *c < 1e-12));
+        } else {
+            assert!(c_wear[1] > 0.01);
+        }
+        for f in ["states.csv", "dte.csv", "dte_spectrum.png", "dlc.png"] {
+            assert!(std::fs::metadata(out.join(f)).unwrap().len() > 0, "{f}");
+        }
+        dlc.push(list("dynamic_load_coefficient"));
+    }
+    eprintln!(
+        "DLC new, 2e7, 4e8: with pitch errors {:?}, without {:?}",
+        dlc[0], dlc[1]
+    );
+    for d in &dlc {
+        assert!(d[1] < d[0], "no running-in dip: {d:?}");
+        assert!(d[2] > d[0], "no rise with severe wear: {d:?}");
+    }
+    for i in 0..3 {
+        assert!(dlc[1][i] < dlc[0][i], "state {i}: {:?}", dlc);
+    }
+    // --cycles needs the LTCA.
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_facegear"))
+        .args([
+            "cylindrical",
+            "rotor",
+            "--stiffness",
+            "pe",
+            "--cycles",
+            "1e8",
+            "--out",
+        ])
+        .arg(tmp.path().join("bad"))
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--cycles needs"));
+}

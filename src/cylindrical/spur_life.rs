@@ -154,6 +154,22 @@ impl SpurLife {
     }
 }
 
+/// `pair` with ISO 1328-1 class 6 pitch errors (seeds 1 and 2) on the gears whose file
+/// gives none.
+pub fn with_default_pitch_errors(pair: &CylindricalPair) -> CylindricalPair {
+    let mut p = pair.clone();
+    for (k, g) in [&mut p.gear1, &mut p.gear2].into_iter().enumerate() {
+        if g.pitch_errors.is_none() {
+            g.pitch_errors = Some(CylindricalPitchErrors {
+                cumulative_um: None,
+                iso_class: Some(6),
+                seed: Some(1 + k as u64),
+            });
+        }
+    }
+    p
+}
+
 /// One design of the hunting-tooth study.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HuntingDesign {
