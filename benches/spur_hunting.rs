@@ -39,7 +39,14 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(life.life(&pair, &[1e8], |_| {}).unwrap()))
     });
     g.bench_function("model_and_setup", |b| {
-        b.iter(|| black_box(SpurLife::new(&pair, &options, 20, 1.0).unwrap().setup.meshes))
+        b.iter(|| {
+            black_box(
+                SpurLife::new(&pair, &options, 20, 1.0)
+                    .unwrap()
+                    .setup
+                    .meshes,
+            )
+        })
     });
     g.finish();
 }

@@ -293,7 +293,7 @@ fn the_rotor_command_writes_the_summary_and_the_dte_files() {
         let json: serde_json::Value = serde_json::from_str(&text).unwrap();
         let freqs = json["natural_frequencies_hz"].as_array().unwrap();
         assert!(freqs.len() > 100 && freqs[0].as_f64().unwrap() > 0.0);
-        assert!(json["dte_rms_um"][0].as_f64().unwrap() > 0.0);
+        assert!(json["dte_rms_um"].as_f64().unwrap() > 0.0);
         // One state (new): the list holds one coefficient.
         let list = json["dynamic_load_coefficient"].as_array().unwrap();
         assert_eq!(list.len(), 1);

@@ -201,3 +201,21 @@ fn a_long_deep_tip_relief_leaves_one_loaded_pair_and_keeps_single_contact() {
         }
     }
 }
+
+#[test]
+fn teeth_meet_the_partners_the_greatest_common_divisor_allows() {
+    // gcd(28, 56) = 28: over a hunting period tooth i of the pinion meets gear teeth
+    // i and i + 28, and no other.
+    let r = run();
+    let mut partners = vec![std::collections::BTreeSet::new(); 28];
+    for s in &r.pitched.samples {
+        for p in &s.pairs {
+            assert_eq!(p.teeth[0] % 28, p.teeth[1] % 28, "pair {:?}", p.teeth);
+            partners[p.teeth[0]].insert(p.teeth[1]);
+        }
+    }
+    for (i, set) in partners.iter().enumerate() {
+        let want: std::collections::BTreeSet<usize> = [i, i + 28].into_iter().collect();
+        assert_eq!(set, &want, "pinion tooth {i}");
+    }
+}

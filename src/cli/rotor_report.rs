@@ -17,8 +17,9 @@
 //! dynamic load coefficient per wear state (the seed's figure 10).
 //!
 //! Writes `summary.json` (keys `natural_frequencies_hz` (list),
-//! `dynamic_load_coefficient` and `dte_rms_um` (lists over the states: new, then each
-//! count), `cycles` (0 for new), `c_wear` (driving gear, per state), `periods`,
+//! `dynamic_load_coefficient` and `dte_rms_um_per_state` (lists over the states: new,
+//! then each count), `dte_rms_um` (of the last state, whose DTE and spectrum are
+//! written), `cycles` (0 for new), `c_wear` (driving gear, per state), `periods`,
 //! `static_mesh_force_n`, `f_m_hz`, `f_ht_hz`, `f_ap_hz`, `f_s1_hz`, `f_s2_hz`),
 //! `states.csv` (per state), `dte.csv` (time, k_m, e, DTE, F_d of the last state),
 //! `dte_spectrum.csv` and `dte.png`, `dte_spectrum.png`, `dlc.png`.
@@ -189,7 +190,11 @@ fn write(args: &RotorArgs, pair: &CylindricalPair, states: &[State]) -> Result<(
             "dynamic_load_coefficient",
             &list(&|x| x.response.dynamic_load_coefficient),
         )?
-        .set_f64_list("dte_rms_um", &list(&|x| x.response.dte_rms() * 1e3))?
+        .set_f64("dte_rms_um", r.dte_rms() * 1e3)?
+        .set_f64_list(
+            "dte_rms_um_per_state",
+            &list(&|x| x.response.dte_rms() * 1e3),
+        )?
         .set_f64_list("cycles", &list(&|x| x.cycles))?
         .set_f64_list("c_wear", &list(&|x| x.c_wear))?
         .set_f64_list("periods", &list(&|x| x.response.periods as f64))?

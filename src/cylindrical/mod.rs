@@ -13,9 +13,15 @@
 //! - [`iso`]: ISO 6336-1 method B.
 //! - [`ltca`]: loaded contact of the pair on hexahedral meshes of both gears by FE
 //!   influence coefficients: load sharing and $k_m$ over a mesh cycle.
+//! - [`ltca_hunting`]: the same over the hunting-tooth period, with per-tooth pitch,
+//!   wear and modification gaps.
+//! - [`pair_errors`]: the pair file's pitch deviations, flank modifications and
+//!   lubricant in internal units.
+//! - [`wear_life`]: tooth-by-tooth Archard wear staged over the life (seeds 000/001).
+//! - [`spur_life`]: a pair file made ready for those, and the hunting-tooth study.
 //!
 //! Sits after [`crate::excitation`] and [`crate::wear`] in the layout; uses math,
-//! gear_data, geometry, contact, mesh, fe, stiffness and excitation only.
+//! gear_data, geometry, contact, wear, mesh, fe, stiffness and excitation only.
 
 pub mod foundation;
 pub mod gearing;
