@@ -262,3 +262,42 @@ fn the_ltca_command_writes_the_cycle() {
     }
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+/// With seed 001's local contact compliance (the local term of the influence
+/// coefficients) the single-contact stiffness against ISO 6336-1 $c'b$ and the mean
+/// against $c_{\gamma\alpha}b$, both within 20 % (issue 6's cylindrical check). ISO's
+/// $c'$ is the single-pair stiffness with the measured-to-theoretical factor
+/// $C_M = 0.8$; the bodies' FE compliance alone is 35 % stiffer than it.
+#[test]
+fn with_the_local_compliance_single_and_mean_stiffness_are_near_iso_c_prime_and_c_gamma() {
+    use facegear::cylindrical::ltca::LocalContact;
+    let pair = pair();
+    let gearing = CylindricalGearing::try_new(&pair).unwrap();
+    let iso = iso6336_stiffness(&pair, gearing.contact_ratio());
+    let b = pair.pair.face_width_mm;
+    let (c_prime, c_gamma) = (iso.c_prime * b * 1e3, iso.c_gamma_alpha * b * 1e3);
+    let options = SpurLtcaOptions {
+        local: LocalContact::Seed001,
+        ..SpurLtcaOptions::default()
+    };
+    let mut model = SpurContactModel::new(&pair, &options).unwrap();
+    let cycle = model.mesh_cycle(POSITIONS).unwrap();
+    let single = cycle.mean_with_pairs(1).unwrap();
+    let mean = cycle.mean();
+    let (d1, d2) = (single / c_prime - 1.0, mean / c_gamma - 1.0);
+    let bare = run().cycle.mean_with_pairs(1).unwrap() / c_prime - 1.0;
+    eprintln!(
+        "seed-001 local term: single {single:.4e} N/mm against ISO c'b {c_prime:.4e} \
+         ({:+.1} %; bodies only {:+.1} %), mean {mean:.4e} against c_gamma_alpha b \
+         {c_gamma:.4e} ({:+.1} %)",
+        100.0 * d1,
+        100.0 * bare,
+        100.0 * d2
+    );
+    assert!(d1.abs() < 0.20, "single against c'b: {:+.1} %", 100.0 * d1);
+    assert!(
+        d2.abs() < 0.20,
+        "mean against c_gamma_alpha b: {:+.1} %",
+        100.0 * d2
+    );
+}
