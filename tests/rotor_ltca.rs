@@ -4,10 +4,10 @@
 //! the shaft orders (f_ht = f_s2, f_ap = f_s1 for 28/56) and sidebands f_m +- f_s, and
 //! a larger dynamic load coefficient.
 
-use facegear::cylindrical::ltca::{SpurContactModel, SpurLtcaOptions};
-use facegear::cylindrical::ltca_hunting::{HuntingLtca, HuntingSetup};
+use facegear::cylindrical::ltca::SpurLtcaOptions;
+use facegear::cylindrical::ltca_hunting::HuntingLtca;
+use facegear::cylindrical::spur_life::SpurLife;
 use facegear::excitation::HuntingTooth;
-use facegear::excitation::pitch_error::{PitchDeviations, PitchTolerance, transverse_angles};
 use facegear::gear_data::CylindricalPair;
 use facegear::rotor::{
     ForcedResponse, GearedRotor, MeshExcitation, ResponseSettings, forced_response,
@@ -29,21 +29,13 @@ fn run() -> &'static Run {
     RUN.get_or_init(|| {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("geometry/spur-28-56-seed.toml");
         let pair = CylindricalPair::from_file(&path).unwrap();
-        let mut model = SpurContactModel::new(&pair, &SpurLtcaOptions::default()).unwrap();
-        let setup = HuntingSetup::new(&mut model, POSITIONS).unwrap();
+        // The pair file's ISO 1328 class-6 pitch errors.
+        let life = SpurLife::new(&pair, &SpurLtcaOptions::default(), POSITIONS, 1.0).unwrap();
+        let (setup, model) = (&life.setup, &life.model);
         let ideal = setup
-            .solve(&model, &setup.ideal_gaps(), setup.meshes)
+            .solve(model, &setup.ideal_gaps(), setup.meshes)
             .unwrap();
-        let sets = [(28, 1), (56, 2)].map(|(z, seed)| {
-            let tol = PitchTolerance::iso1328_2013(6, 4.0 * f64::from(z), 4.0).unwrap();
-            PitchDeviations::generate(z as usize, &tol, seed).unwrap()
-        });
-        let (alpha_t, beta_b) = transverse_angles(20f64.to_radians(), 0.0);
-        let gaps = setup
-            .ideal_gaps()
-            .with_pitch([&sets[0], &sets[1]], alpha_t, beta_b, 1.0)
-            .unwrap();
-        let pitched = setup.solve(&model, &gaps, setup.meshes).unwrap();
+        let pitched = setup.solve(model, &life.gaps, setup.meshes).unwrap();
         Run { ideal, pitched }
     })
 }

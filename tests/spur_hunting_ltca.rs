@@ -5,10 +5,13 @@
 //! transmission error in single contact is the pitch gap of the teeth the hunting
 //! rule puts in mesh, and the forces balance the torque at every sample.
 
-use facegear::cylindrical::ltca::{SpurContactModel, SpurLtcaOptions};
-use facegear::cylindrical::ltca_hunting::{HuntingLtca, HuntingSetup};
-use facegear::excitation::pitch_error::{PitchDeviations, PitchTolerance, transverse_angles};
+use facegear::cylindrical::ltca::SpurLtcaOptions;
+use facegear::cylindrical::ltca_hunting::HuntingLtca;
+use facegear::cylindrical::pair_errors::pitch_deviations;
+use facegear::cylindrical::spur_life::SpurLife;
+use facegear::excitation::pitch_error::{PitchDeviations, transverse_angles};
 use facegear::gear_data::CylindricalPair;
+use facegear::gear_data::cylindrical::GearIndex;
 use std::path::Path;
 use std::sync::OnceLock;
 use std::time::Instant;
@@ -36,29 +39,24 @@ fn run() -> &'static Run {
     RUN.get_or_init(|| {
         let pair = pair();
         let t = Instant::now();
-        let mut model = SpurContactModel::new(&pair, &SpurLtcaOptions::default()).unwrap();
-        let single_cycle = model.mesh_cycle(POSITIONS).unwrap().stiffness();
-        let setup = HuntingSetup::new(&mut model, POSITIONS).unwrap();
+        // The pair file's ISO 1328 class-6 sets (seeds 1 and 2).
+        let mut life = SpurLife::new(&pair, &SpurLtcaOptions::default(), POSITIONS, 1.0).unwrap();
+        let single_cycle = life.model.mesh_cycle(POSITIONS).unwrap().stiffness();
         let built = t.elapsed().as_secs_f64();
+        let (setup, model) = (&life.setup, &life.model);
         let ideal = setup
-            .solve(&model, &setup.ideal_gaps(), setup.meshes)
-            .unwrap();
-        let sets = [(28, 1), (56, 2)].map(|(z, seed)| {
-            let tol = PitchTolerance::iso1328_2013(6, 4.0 * f64::from(z), 4.0).unwrap();
-            PitchDeviations::generate(z as usize, &tol, seed).unwrap()
-        });
-        let (alpha_t, beta_b) = transverse_angles(20f64.to_radians(), 0.0);
-        let gaps = setup
-            .ideal_gaps()
-            .with_pitch([&sets[0], &sets[1]], alpha_t, beta_b, 1.0)
+            .solve(model, &setup.ideal_gaps(), setup.meshes)
             .unwrap();
         let t2 = Instant::now();
-        let pitched = setup.solve(&model, &gaps, setup.meshes).unwrap();
+        let pitched = setup.solve(model, &life.gaps, setup.meshes).unwrap();
         eprintln!(
             "hunting LTCA: model and setup {built:.1} s, {} meshes x {POSITIONS} positions {:.2} s",
             setup.meshes,
             t2.elapsed().as_secs_f64()
         );
+        let sets = [GearIndex::Gear1, GearIndex::Gear2]
+            .map(|g| pitch_deviations(&pair, g).unwrap().unwrap());
+        let (alpha_t, beta_b) = transverse_angles(20f64.to_radians(), 0.0);
         Run {
             single_cycle,
             ideal,
@@ -173,7 +171,6 @@ fn single_contact_unloaded_error_is_the_pitch_gap_of_the_hunting_teeth() {
 
 #[test]
 fn a_long_deep_tip_relief_leaves_one_loaded_pair_and_keeps_single_contact() {
-    use facegear::cylindrical::spur_life::SpurLife;
     let mut pair = pair();
     let gearing = facegear::cylindrical::CylindricalGearing::try_new(&pair).unwrap();
     // Relief of the driving gear's tip over the whole double-contact zone, at least

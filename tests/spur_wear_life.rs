@@ -4,10 +4,9 @@
 //! point and largest at root and tip, the driving gear worn more than the driven gear,
 //! and $c_{wear} = 0$ without pitch errors.
 
-use facegear::cylindrical::ltca::{SpurContactModel, SpurLtcaOptions};
-use facegear::cylindrical::ltca_hunting::HuntingSetup;
+use facegear::cylindrical::ltca::SpurLtcaOptions;
+use facegear::cylindrical::spur_life::SpurLife;
 use facegear::cylindrical::wear_life::{WearLife, WearLifeParams, wear_life};
-use facegear::excitation::pitch_error::{PitchDeviations, PitchTolerance, transverse_angles};
 use facegear::gear_data::CylindricalPair;
 use facegear::wear::lubrication::Lubricant;
 use std::f64::consts::PI;
@@ -41,8 +40,9 @@ struct Run {
 fn run() -> &'static Run {
     static RUN: OnceLock<Run> = OnceLock::new();
     RUN.get_or_init(|| {
-        let mut model = SpurContactModel::new(&pair(), &SpurLtcaOptions::default()).unwrap();
-        let setup = HuntingSetup::new(&mut model, POSITIONS).unwrap();
+        // The pair file's ISO 1328 class-6 pitch errors; the wear data written out here.
+        let life = SpurLife::new(&pair(), &SpurLtcaOptions::default(), POSITIONS, 1.0).unwrap();
+        let (model, setup, gaps) = (&life.model, &life.setup, &life.gaps);
         let w1 = 2865.0 * 2.0 * PI / 60.0;
         let params = WearLifeParams {
             boundary_wear_coefficient: K_W0,
@@ -56,16 +56,7 @@ fn run() -> &'static Run {
             gear1_per_cycle: 1.0,
             max_stages: 200,
         };
-        let sets = [(28, 1), (56, 2)].map(|(z, seed)| {
-            let tol = PitchTolerance::iso1328_2013(6, 4.0 * f64::from(z), 4.0).unwrap();
-            PitchDeviations::generate(z as usize, &tol, seed).unwrap()
-        });
-        let (alpha_t, beta_b) = transverse_angles(20f64.to_radians(), 0.0);
-        let gaps = setup
-            .ideal_gaps()
-            .with_pitch([&sets[0], &sets[1]], alpha_t, beta_b, 1.0)
-            .unwrap();
-        let pitched = wear_life(&model, &setup, &gaps, &params, &[CYCLES], |_| {}).unwrap();
+        let pitched = wear_life(model, setup, gaps, &params, &[CYCLES], |_| {}).unwrap();
         let ideal = wear_life(
             &model,
             &setup,
@@ -249,7 +240,6 @@ fn without_pitch_errors_every_tooth_wears_alike() {
 /// pitch errors; bad cycle lists are refused before any work.
 #[test]
 fn the_wear_command_writes_the_life() {
-    use facegear::cylindrical::spur_life::SpurLife;
     let out = std::env::temp_dir().join(format!("facegear-spur-wear-{}", std::process::id()));
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("geometry/spur-28-56-seed.toml");
     let run_cli = |extra: &[&str]| {
