@@ -58,8 +58,8 @@ fn run() -> &'static Run {
         };
         let pitched = wear_life(model, setup, gaps, &params, &[CYCLES], |_| {}).unwrap();
         let ideal = wear_life(
-            &model,
-            &setup,
+            model,
+            setup,
             &setup.ideal_gaps(),
             &params,
             &[CYCLES],
