@@ -2,6 +2,8 @@
 //! patch test, a cantilever against Timoshenko's beam deflection, and the same
 //! cantilever solved by CalculiX with C3D20R (`#[ignore]`d, runs ccx).
 
+mod common_ccx;
+
 use facegear::fe::hex20::{Integration, node_coordinates};
 use facegear::fe::{Dirichlet, IsotropicElastic, NodalLoad, SymbolicCholesky, assemble_hex20};
 use nalgebra::{Point3, Vector3};
@@ -211,7 +213,6 @@ fn hex20_cantilever_matches_calculix_c3d20r() {
     use std::fmt::Write as _;
     let c = cantilever([10, 2, 2]);
     let (_, u) = native(&c, Integration::Reduced);
-    let dir = tempfile::tempdir().expect("tempdir");
     let mut s = String::from("*HEADING\nC3D20R cross-check\n*NODE, NSET=NALL\n");
     for (i, p) in c.mesh.nodes.iter().enumerate() {
         writeln!(s, "{}, {:.15e}, {:.15e}, {:.15e}", i + 1, p.x, p.y, p.z).expect("write");
@@ -229,39 +230,8 @@ fn hex20_cantilever_matches_calculix_c3d20r() {
         )
         .expect("write");
     }
-    s.push_str("*NSET, NSET=TIP\n");
-    for l in &c.tip {
-        writeln!(s, "{},", l.node + 1).expect("write");
-    }
-    writeln!(s, "*MATERIAL, NAME=STEEL\n*ELASTIC\n{E:.6e}, {NU}").expect("write");
-    s.push_str("*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n*BOUNDARY\n");
-    for b in &c.clamp {
-        writeln!(
-            s,
-            "{}, {}, {}",
-            b.node + 1,
-            b.component + 1,
-            b.component + 1
-        )
-        .expect("write");
-    }
-    s.push_str("*STEP\n*STATIC\n*CLOAD\n");
-    for l in &c.tip {
-        writeln!(s, "{}, 3, {:.15e}", l.node + 1, l.force.z).expect("write");
-    }
-    s.push_str("*NODE PRINT, NSET=TIP\nU\n*END STEP\n");
-    std::fs::write(dir.path().join("beam.inp"), s).expect("deck");
-    let out = std::process::Command::new("ccx")
-        .arg("beam")
-        .current_dir(dir.path())
-        .output()
-        .expect("ccx runs");
-    assert!(
-        out.status.success(),
-        "ccx: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    let dat = std::fs::read_to_string(dir.path().join("beam.dat")).expect(".dat");
+    common_ccx::write_cantilever_tail(&mut s, &c.tip, &c.clamp, (E, NU), 15);
+    let dat = common_ccx::run_ccx(&s);
     let block = facegear::io::ccx_dat::last_node_block(&dat, "displacements", "TIP");
     assert_eq!(block.len(), c.tip.len(), "{dat}");
     let mut worst = 0.0f64;

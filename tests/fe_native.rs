@@ -2,6 +2,8 @@
 //! linear patch tests on distorted meshes, rigid-body modes, a Timoshenko cantilever
 //! (C3D8I accurate, C3D8 shear-locked) and the same cantilever solved by ccx.
 
+mod common_ccx;
+
 use facegear::fe::samples::BoxMesh;
 use facegear::fe::{
     Dirichlet, ElementKind, FeError, IsotropicElastic, NodalLoad, SymbolicCholesky, assemble, hex8,
@@ -370,7 +372,6 @@ fn symbolic_reuse_and_multiple_right_hand_sides() {
 /// Writes the cantilever as a CalculiX deck, runs ccx, returns the mean tip -u_z.
 fn ccx_tip(c: &Cantilever, kind: ElementKind) -> f64 {
     use std::fmt::Write as _;
-    let dir = tempfile::tempdir().expect("tempdir");
     let mut s = String::from("*HEADING\nnative FE cross-check\n*NODE, NSET=NALL\n");
     for (i, p) in c.mesh.nodes.iter().enumerate() {
         writeln!(s, "{}, {:.12e}, {:.12e}, {:.12e}", i + 1, p.x, p.y, p.z).expect("write");
@@ -380,55 +381,12 @@ fn ccx_tip(c: &Cantilever, kind: ElementKind) -> f64 {
         let ids: Vec<String> = e.iter().map(|n| (n + 1).to_string()).collect();
         writeln!(s, "{}, {}", i + 1, ids.join(", ")).expect("write");
     }
-    s.push_str("*NSET, NSET=TIP\n");
-    for l in &c.tip {
-        writeln!(s, "{},", l.node + 1).expect("write");
-    }
-    s.push_str("*MATERIAL, NAME=STEEL\n*ELASTIC\n");
-    writeln!(s, "{E:.6e}, {NU}").expect("write");
-    s.push_str("*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n*BOUNDARY\n");
-    for b in &c.clamp {
-        writeln!(
-            s,
-            "{}, {}, {}",
-            b.node + 1,
-            b.component + 1,
-            b.component + 1
-        )
-        .expect("write");
-    }
-    s.push_str("*STEP\n*STATIC\n*CLOAD\n");
-    for l in &c.tip {
-        writeln!(s, "{}, 3, {:.12e}", l.node + 1, l.force.z).expect("write");
-    }
-    s.push_str("*NODE PRINT, NSET=TIP\nU\n*END STEP\n");
-    std::fs::write(dir.path().join("beam.inp"), s).expect("deck");
-    let out = std::process::Command::new("ccx")
-        .arg("beam")
-        .current_dir(dir.path())
-        .output()
-        .expect("ccx runs");
-    assert!(
-        out.status.success(),
-        "ccx: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    let dat = std::fs::read_to_string(dir.path().join("beam.dat")).expect(".dat");
-    let mut uz = Vec::new();
-    let mut in_block = false;
-    for line in dat.lines() {
-        if line.contains("displacements") {
-            in_block = true;
-            continue;
-        }
-        let v: Vec<f64> = line
-            .split_whitespace()
-            .filter_map(|t| t.parse().ok())
-            .collect();
-        if in_block && v.len() == 4 {
-            uz.push(v[3]);
-        }
-    }
+    common_ccx::write_cantilever_tail(&mut s, &c.tip, &c.clamp, (E, NU), 12);
+    let dat = common_ccx::run_ccx(&s);
+    let uz: Vec<f64> = facegear::io::ccx_dat::last_node_block(&dat, "displacements", "TIP")
+        .iter()
+        .map(|(_, v)| v[2])
+        .collect();
     assert_eq!(uz.len(), c.tip.len(), "{dat}");
     -uz.iter().sum::<f64>() / uz.len() as f64
 }
