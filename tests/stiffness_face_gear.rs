@@ -3,46 +3,16 @@
 //! against CalculiX's full contact solve of the same deck (within 3 %), the stiffness
 //! curve over a mesh cycle.
 
-use facegear::fe::ElementKind;
-use facegear::gear_data::GearPair;
+mod common_stiffness;
+
+use common_stiffness::{ccx_like, contact_model, drive, exact_gaps, members, mesh_options};
 use facegear::geometry::FaceGearDrive;
-use facegear::geometry::deviation::NewFlanks;
 use facegear::io::inp::DeckOptions;
-use facegear::mesh::{MeshDensity, MeshOptions, MeshPosition, mesh_face_gear, mesh_pinion};
+use facegear::mesh::{MeshDensity, MeshOptions, MeshPosition};
 use facegear::stiffness::calculix::run_calculix;
-use facegear::stiffness::{
-    ContactModel, ContactOptions, GapGeometry, LocalCompliance, StiffnessOptions,
-    mesh_stiffness_curve,
-};
+use facegear::stiffness::{StiffnessOptions, mesh_stiffness_curve};
 use facegear::tca::{MeshPlacement, TcaOptions, run_tca};
 use std::time::Instant;
-
-fn drive() -> FaceGearDrive {
-    FaceGearDrive::try_new(&GearPair::default_pair().expect("pair")).expect("drive")
-}
-
-fn mesh_options(teeth: usize, density: MeshDensity) -> MeshOptions {
-    MeshOptions {
-        teeth,
-        density,
-        ..Default::default()
-    }
-}
-
-fn torque(d: &FaceGearDrive) -> f64 {
-    d.pair.operating.pinion_torque_nm * 1e3
-}
-
-fn ccx_like(d: &FaceGearDrive) -> ContactOptions {
-    ContactOptions {
-        torque: torque(d),
-        gaps: GapGeometry::Mesh,
-        local: LocalCompliance::Penalty {
-            slope: 10.0 * d.pair.material.youngs_modulus_mpa,
-        },
-        cutoff: 0.02,
-    }
-}
 
 fn coarse_model_parts(
     teeth: usize,
@@ -61,28 +31,8 @@ fn coarse_model_parts(
             thickness: 2,
         },
     );
-    let pinion = mesh_pinion(&d, &o, &NewFlanks).expect("pinion");
-    let face = mesh_face_gear(&d, &o, &NewFlanks).expect("face gear");
+    let (pinion, face) = members(&d, &o);
     (d, o, pinion, face)
-}
-
-/// Both members factored with ccx's C3D8I, 2 x 2 Gauss points per pinion face.
-fn contact_model<'a>(
-    d: &FaceGearDrive,
-    o: &MeshOptions,
-    pinion: &'a facegear::mesh::MemberMesh,
-    face: &'a facegear::mesh::MemberMesh,
-) -> ContactModel<'a> {
-    ContactModel::new(
-        d,
-        pinion,
-        face,
-        o.side,
-        &NewFlanks,
-        ElementKind::C3D8ICalculix,
-        2,
-    )
-    .expect("model")
 }
 
 #[test]
@@ -152,8 +102,7 @@ fn stiffness_curve_balances_the_torque_and_hands_the_load_over() {
     let (d, o, pinion, face) = coarse_model_parts(5);
     let tca = run_tca(&d, &TcaOptions::default()).expect("tca");
     let mut model = contact_model(&d, &o, &pinion, &face);
-    let mut opts = ccx_like(&d);
-    opts.gaps = GapGeometry::Exact;
+    let opts = exact_gaps(&d);
     let so = StiffnessOptions {
         positions: 20,
         contact: opts,
@@ -237,8 +186,7 @@ fn coupled_penalty_model_reproduces_the_influence_coefficient_solution() {
     let (d, o, pinion, face) = coarse_model_parts(3);
     let tca = run_tca(&d, &TcaOptions::default()).expect("tca");
     let mut model = contact_model(&d, &o, &pinion, &face);
-    let mut opts = ccx_like(&d);
-    opts.gaps = GapGeometry::Exact;
+    let opts = exact_gaps(&d);
     let placement = MeshPlacement::new(&d, &tca.options.misalignment);
     for k in [0, 7] {
         let (phi1, phi2) =

@@ -8,15 +8,12 @@
 //! Regenerate the reference with `FACEGEAR_WRITE_REFERENCE=1 cargo test --release --test
 //! stiffness_refinement` after a deliberate change, and say why in the commit.
 
-use facegear::fe::ElementKind;
-use facegear::gear_data::GearPair;
+mod common_stiffness;
+
+use common_stiffness::{contact_model, drive, exact_gaps, members, mesh_options};
 use facegear::geometry::FaceGearDrive;
-use facegear::geometry::deviation::NewFlanks;
-use facegear::mesh::{MeshDensity, MeshOptions, mesh_face_gear, mesh_pinion};
-use facegear::stiffness::{
-    ContactModel, ContactOptions, GapGeometry, LocalCompliance, StiffnessOptions,
-    mesh_stiffness_curve,
-};
+use facegear::mesh::MeshDensity;
+use facegear::stiffness::{StiffnessOptions, mesh_stiffness_curve};
 use facegear::tca::{TcaOptions, run_tca};
 use serde_json::{Value, json};
 use std::path::Path;
@@ -28,38 +25,20 @@ const DENSITIES: [(usize, usize, usize); 3] = [(6, 10, 2), (12, 20, 3), (24, 40,
 
 /// k_m (N/mm) at the 4 positions k/4 of a mesh cycle for one density, 3 teeth.
 fn km_at(d: &FaceGearDrive, density: (usize, usize, usize)) -> Vec<f64> {
-    let o = MeshOptions {
-        teeth: 3,
-        density: MeshDensity {
+    let o = mesh_options(
+        3,
+        MeshDensity {
             width: density.0,
             height: density.1,
             thickness: density.2,
         },
-        ..Default::default()
-    };
-    let pinion = mesh_pinion(d, &o, &NewFlanks).expect("pinion");
-    let face = mesh_face_gear(d, &o, &NewFlanks).expect("face gear");
+    );
+    let (pinion, face) = members(d, &o);
     let tca = run_tca(d, &TcaOptions::default()).expect("tca");
-    let mut model = ContactModel::new(
-        d,
-        &pinion,
-        &face,
-        o.side,
-        &NewFlanks,
-        ElementKind::C3D8ICalculix,
-        2,
-    )
-    .expect("model");
+    let mut model = contact_model(d, &o, &pinion, &face);
     let so = StiffnessOptions {
         positions: 4,
-        contact: ContactOptions {
-            torque: d.pair.pinion_torque(),
-            gaps: GapGeometry::Exact,
-            local: LocalCompliance::Penalty {
-                slope: 10.0 * d.pair.material.youngs_modulus_mpa,
-            },
-            cutoff: 0.02,
-        },
+        contact: exact_gaps(d),
         fourier_order: 1,
     };
     let curve = mesh_stiffness_curve(&mut model, d, &tca, &so, &mut |_, _| {}).expect("curve");
@@ -75,7 +54,7 @@ fn km_at(d: &FaceGearDrive, density: (usize, usize, usize)) -> Vec<f64> {
 
 #[test]
 fn face_gear_mesh_stiffness_converges_and_matches_the_committed_study() {
-    let d = FaceGearDrive::try_new(&GearPair::default_pair().expect("pair")).expect("drive");
+    let d = drive();
     let runs: Vec<Vec<f64>> = DENSITIES.iter().map(|&x| km_at(&d, x)).collect();
     let pitch: Vec<f64> = runs.iter().map(|r| r[0]).collect();
     let mean: Vec<f64> = runs
