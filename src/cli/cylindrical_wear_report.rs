@@ -76,6 +76,12 @@ fn bar(len: u64, what: &str) -> indicatif::ProgressBar {
 /// Runs `facegear cylindrical wear`.
 pub fn run(args: &CylindricalWearArgs) -> Result<(), Error> {
     check_cycles(&args.cycles)?;
+    if args.hunting_study && args.realizations == 0 {
+        return Err(Error::Check {
+            step: "command line",
+            reason: "--realizations must be at least 1".into(),
+        });
+    }
     let pair = spur_pair(args.pair.as_deref())?;
     let options = ltca_options(args.density, args.teeth, "none")?;
     let scale = if args.no_pitch_error { 0.0 } else { 1.0 };

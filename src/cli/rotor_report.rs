@@ -125,6 +125,10 @@ pub fn run(args: &RotorArgs) -> Result<(), Error> {
             args.samples_per_mesh,
             args.pitch_error_scale,
         )?;
+        if !args.cycles.is_empty() {
+            // The wear data are checked before the first response.
+            life.wear_params(&pair)?;
+        }
         let new = life
             .setup
             .solve(&life.model, &life.gaps, life.setup.meshes)?;
