@@ -5,20 +5,20 @@
 //! $N_{ht} = \operatorname{lcm}(z_1, z_2)$. The FE meshes of [`SpurContactModel`] hold a
 //! few consecutive teeth; at each position of a mesh cycle the tooth pairs on the path
 //! of contact are the pair of flank 0 and its neighbours, of *mesh order*
-//! $j$ ([`PairSetup::offset`]: $+1$ the pair one base pitch behind, which entered after
+//! $j$ ($+1$ the pair one base pitch behind, which entered after
 //! it). In cycle $c$ the pair of order $j$ is made of the physical teeth
 //! $$i_1 = (c + j) \bmod z_1, \qquad i_2 = (c + j) \bmod z_2,$$
 //! teeth counted in the order they come into mesh, the pair $(0, 0)$ in the middle of
 //! cycle 0 (as [`crate::excitation::HuntingTooth`] and [`crate::rotor::MeshExcitation`]
 //! count them). All teeth of a gear are alike in the FE model, so the compliance matrix of
 //! a position is the same in every cycle: it is assembled once per position
-//! ([`PositionSetup`]) and only the rigid gaps change from cycle to cycle.
+//! and only the rigid gaps change from cycle to cycle.
 //!
 //! **Gaps.** For the candidate points of pair $(i_1, i_2)$ at the path point $s$
 //! (distance from $T_1$ along the line of action) the rigid gap of the ideal involutes
 //! $g^0 = s_2 - s_1$ is increased by
 //! $$\Delta g = e_1(i_1) + e_2(i_2) + h_1(i_1, s) + h_2(i_2, s) + \delta_1 + \delta_2,$$
-//! - $e_k$, the pitch deviations on the line of action ([`ToothGaps::from_pitch`]):
+//! - $e_k$, the pitch deviations on the line of action ([`ToothGaps::with_pitch`]):
 //!   $F_{pk}$ positive when tooth $k$ lies *ahead* of its nominal place in its own sense of
 //!   rotation; the driving gear's loaded flank then leads into the mate (the gap shrinks,
 //!   $e_1 = -F_{p,i_1}\cos\alpha_t\cos\beta_b$), the driven gear's loaded flank trails away
@@ -31,18 +31,18 @@
 //!   ([`ProfileModification::relief`]: tip relief from each gear's tip end of the path,
 //!   $s_E$ for the driving gear and $s_A$ for the driven one, and lead crowning), also
 //!   taken along the line of action.
-
 //!
 //! Pairs whose ideal contact lies outside the path $s_A \le s \le s_E$ are not
 //! candidates (no corner contact off the line of action).
 //!
 //! **Path grid.** Every cycle uses the same rotations (those of
 //! [`SpurContactModel::mesh_cycle`]), so the pair contacts fall on the lattice
-//! $s = s_m - p_b/2 + g\,\Delta s$, $\Delta s = p_b/n$ for $n$ positions per cycle; wear is
-//! stored on it ([`HuntingSetup::grid_s`], with the roll angles of both flanks there).
+//! $s = s_0 + g\,\Delta s$, $\Delta s = p_b/n$ for $n$ positions per cycle ($s_0$ the first
+//! contact on the path); wear is stored on it ([`HuntingSetup::grid_s`], with the roll
+//! angles of both flanks there).
 //!
-//! **Results per sample** (cycle $c$, position $n$, $t = c + n/n$ mesh cycles): $k_m =
-//! T_1/(r_{b1}^2(\theta - \theta_0))$, i.e. $F_s/(\delta_s - e)$ with the loaded
+//! **Results per sample** (cycle $c$, position $k$ of $n$, at $t = c + k/n$ mesh
+//! cycles): $k_m = T_1/(r_{b1}^2(\theta - \theta_0))$, i.e. $F_s/(\delta_s - e)$ with the loaded
 //! transmission error $\delta_s = r_{b1}\theta$ (the STE, mm along the line of action)
 //! and the unloaded one $e = r_{b1}\theta_0$; the force of every tooth pair.
 //!
