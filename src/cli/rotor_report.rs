@@ -14,7 +14,9 @@
 //!
 //! **Wear life** (`--cycles`): the LTCA is redone on the teeth worn by
 //! [`crate::cylindrical::wear_life`] at each count, and the response with it: the
-//! dynamic load coefficient per wear state (the seed's figure 10).
+//! dynamic load coefficient per wear state (the seed's figure 10). With
+//! `--dynamic-wear` the wear of each stage takes the tooth forces times $F_d(t)/W$ of
+//! that stage's response (seed 000's dynamic wear model).
 //!
 //! Writes `summary.json` (keys `natural_frequencies_hz` (list),
 //! `dynamic_load_coefficient` and `dte_rms_um_per_state` (lists over the states: new,
@@ -66,6 +68,10 @@ pub struct RotorArgs {
     /// Elements per tooth of the LTCA meshes, face width x height x thickness.
     #[arg(long, default_value = "8x16x3")]
     pub density: MeshDensity,
+    /// Wear under the dynamic mesh force of each stage's response (seed 000's dynamic
+    /// wear) instead of the static LTCA forces.
+    #[arg(long = "dynamic-wear")]
+    pub dynamic_wear: bool,
 }
 
 /// One wear state's response.
@@ -94,6 +100,12 @@ pub fn run(args: &RotorArgs) -> Result<(), Error> {
             });
         }
     };
+    if args.dynamic_wear && args.cycles.is_empty() {
+        return Err(Error::Check {
+            step: "command line",
+            reason: "--dynamic-wear needs --cycles".into(),
+        });
+    }
     if !args.cycles.is_empty() {
         if !ltca {
             return Err(Error::Check {
@@ -140,7 +152,19 @@ pub fn run(args: &RotorArgs) -> Result<(), Error> {
             response,
         });
         if !args.cycles.is_empty() {
-            let worn = life.life(&pair, &args.cycles, |_| {})?;
+            let worn = if args.dynamic_wear {
+                let dynamic = |l: &crate::cylindrical::ltca_hunting::HuntingLtca| {
+                    let exc = MeshExcitation::from_hunting_ltca(l).map_err(|e| e.to_string())?;
+                    let r = forced_response(&rotor, &exc, &settings).map_err(|e| e.to_string())?;
+                    Ok(r.mesh_force
+                        .iter()
+                        .map(|f| f / r.static_mesh_force)
+                        .collect())
+                };
+                life.dynamic_life(&pair, &args.cycles, dynamic, |_| {})?
+            } else {
+                life.life(&pair, &args.cycles, |_| {})?
+            };
             for r in &worn.reports {
                 let exc = MeshExcitation::from_hunting_ltca(&r.ltca)?;
                 states.push(State {
@@ -210,6 +234,7 @@ fn write(args: &RotorArgs, pair: &CylindricalPair, states: &[State]) -> Result<(
         .set_f64("f_s2_hz", r.hunting.f_s2_hz)?
         .set_f64("pitch_error_scale", args.pitch_error_scale)?;
     s.set_str("stiffness", args.stiffness.to_ascii_lowercase());
+    s.set_bool("dynamic_wear", args.dynamic_wear);
     let mut table_states = CsvTable::new([
         "cycles",
         "dynamic_load_coefficient",

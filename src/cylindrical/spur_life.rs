@@ -20,9 +20,9 @@
 
 use super::gearing::CylindricalGearing;
 use super::ltca::{SpurContactModel, SpurLtcaOptions};
-use super::ltca_hunting::{HuntingSetup, ToothGaps};
+use super::ltca_hunting::{HuntingLtca, HuntingSetup, ToothGaps};
 use super::pair_errors::{lubricant, modification, pair_composite_roughness, pitch_deviations};
-use super::wear_life::{WearLife, WearLifeParams, non_uniformity, wear_life};
+use super::wear_life::{WearLife, WearLifeParams, non_uniformity, wear_life, wear_life_with};
 use crate::error::Error;
 use crate::excitation::hunting::gcd;
 use crate::excitation::pitch_error::transverse_angles;
@@ -149,6 +149,29 @@ impl SpurLife {
             &self.gaps,
             &params,
             cycles,
+            progress,
+        )?)
+    }
+
+    /// The wear life under the dynamic load of `dynamic` (see [`wear_life_with`]).
+    ///
+    /// # Errors
+    /// As [`wear_life_with`].
+    pub fn dynamic_life(
+        &self,
+        pair: &CylindricalPair,
+        cycles: &[f64],
+        dynamic: impl FnMut(&HuntingLtca) -> Result<Vec<f64>, String>,
+        progress: impl FnMut(f64),
+    ) -> Result<WearLife, Error> {
+        let params = self.wear_params(pair)?;
+        Ok(wear_life_with(
+            &self.model,
+            &self.setup,
+            &self.gaps,
+            &params,
+            cycles,
+            dynamic,
             progress,
         )?)
     }

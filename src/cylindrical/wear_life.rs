@@ -24,6 +24,11 @@
 //! the threshold $\varepsilon_W$ (2 µm), or until the next reported cycle count.
 //! Cycles are revolutions of the gear named in `operating.at`.
 //!
+//! **Dynamic wear** ([`wear_life_with`], seed 000's dynamic wear model): the forces of
+//! each sample are scaled by the dynamic mesh force over the static one, $F_d(t)/W$, of
+//! a forced response on the stage's LTCA (the caller's, e.g. the geared rotor of
+//! [`crate::rotor`]); the static law is the factor 1.
+//!
 //! **Non-uniformity** $c_{wear} = \operatorname{std}(h_{root})/\operatorname{mean}
 //! (h_{root})$ (population standard deviation) over the teeth of one gear, $h_{root}$ the
 //! depth at the lowest active profile point: the start of the path $s_A$ on the driving
@@ -133,6 +138,7 @@ impl WearLifeParams {
 /// of `ltca`.
 fn period_increments(
     ltca: &HuntingLtca,
+    factors: &[f64],
     kin: &Kinematics,
     params: &WearLifeParams,
     material: &ContactMaterial,
@@ -140,10 +146,13 @@ fn period_increments(
 ) -> Result<[Vec<Vec<f64>>; 2], StiffnessError> {
     let grid = kin.sliding[0].len();
     let mut inc = ltca.teeth.map(|z| vec![vec![0.0; grid]; z]);
-    for s in &ltca.samples {
+    for (s, factor) in ltca.samples.iter().zip(factors) {
+        if *factor <= 0.0 {
+            continue;
+        }
         for p in s.pairs.iter().filter(|p| p.force > 0.0) {
             let g = p.grid;
-            let load = p.force / face_width;
+            let load = factor * p.force / face_width;
             let k_w = if params.boundary_wear_coefficient == 0.0 {
                 0.0
             } else {
@@ -240,6 +249,28 @@ pub fn wear_life(
     initial: &ToothGaps,
     params: &WearLifeParams,
     cycles: &[f64],
+    progress: impl FnMut(f64),
+) -> Result<WearLife, StiffnessError> {
+    let unit = |l: &HuntingLtca| Ok(vec![1.0; l.samples.len()]);
+    wear_life_with(model, setup, initial, params, cycles, unit, progress)
+}
+
+/// [`wear_life`] with the dynamic load (seed 000's dynamic wear): `dynamic` returns,
+/// for the LTCA of a stage, the factor $F_d(t_n)/W$ of every sample (the dynamic mesh
+/// force over the static one, from a forced response on that LTCA), which scales the
+/// tooth-pair forces of the sample in the wear law (a factor $\le 0$, contact loss,
+/// wears nothing). The LTCA itself stays static.
+///
+/// # Errors
+/// As [`wear_life`]; a factor list of the wrong length or not finite, or an error of
+/// `dynamic` (named "dynamic load").
+pub fn wear_life_with(
+    model: &SpurContactModel,
+    setup: &HuntingSetup,
+    initial: &ToothGaps,
+    params: &WearLifeParams,
+    cycles: &[f64],
+    mut dynamic: impl FnMut(&HuntingLtca) -> Result<Vec<f64>, String>,
     mut progress: impl FnMut(f64),
 ) -> Result<WearLife, StiffnessError> {
     params.check()?;
@@ -272,7 +303,19 @@ pub fn wear_life(
                     ),
                 ));
             }
-            let inc = period_increments(&ltca, &kin, params, &material, face_width)?;
+            let factors = dynamic(&ltca).map_err(|e| invalid("dynamic load", e))?;
+            if factors.len() != ltca.samples.len() || factors.iter().any(|f| !f.is_finite()) {
+                return Err(invalid(
+                    "dynamic load",
+                    format!(
+                        "{} finite factors are needed, one per sample, got {} ({} finite)",
+                        ltca.samples.len(),
+                        factors.len(),
+                        factors.iter().filter(|f| f.is_finite()).count()
+                    ),
+                ));
+            }
+            let inc = period_increments(&ltca, &factors, &kin, params, &material, face_width)?;
             let max_inc = inc
                 .iter()
                 .flat_map(|g| g.iter().flat_map(|t| t.iter()))
