@@ -60,7 +60,18 @@ fn accepted(text: &str) -> GearPair {
 /// the Display message names the field, the value and the reason.
 #[track_caller]
 fn assert_invalid(text: &str, field: &str, value: &str, reason: &str) {
-    let err = match GearPair::from_toml_str(text, ORIGIN) {
+    assert_rejected(GearPair::from_toml_str(text, ORIGIN), field, value, reason);
+}
+
+/// [`assert_invalid`] on a parse result of any pair type.
+#[track_caller]
+fn assert_rejected<T: std::fmt::Debug>(
+    parsed: Result<T, PairError>,
+    field: &str,
+    value: &str,
+    reason: &str,
+) {
+    let err = match parsed {
         Err(e) => e,
         Ok(pair) => panic!("expected `{field}` to be rejected, the pair was accepted: {pair:?}"),
     };
@@ -758,25 +769,12 @@ mod cylindrical_pair_data {
     /// back and a reason containing `reason`, all three in the message.
     #[track_caller]
     fn assert_invalid(text: &str, field: &str, value: &str, reason: &str) {
-        let err = match CylindricalPair::from_toml_str(text, ORIGIN) {
-            Err(e) => e,
-            Ok(_) => panic!("expected `{field}` to be rejected, the pair was accepted"),
-        };
-        match &err {
-            PairError::Invalid {
-                field: f,
-                value: v,
-                reason: r,
-            } => {
-                assert_eq!(*f, field, "wrong field in {err}");
-                assert_eq!(v, value, "wrong value in {err}");
-                assert!(r.contains(reason), "reason {r:?} lacks {reason:?}");
-            }
-            other => panic!("expected PairError::Invalid on `{field}`, got {other:?}"),
-        }
-        let msg = err.to_string();
-        assert!(msg.contains(&format!("`{field}` = {value}")), "{msg}");
-        assert!(msg.contains(reason), "{msg}");
+        super::assert_rejected(
+            CylindricalPair::from_toml_str(text, ORIGIN),
+            field,
+            value,
+            reason,
+        );
     }
 
     /// ISO 1328-1:2013, 5.2.3 rounding (µm), written out again for the test.

@@ -202,8 +202,7 @@ fn the_rotor_command_follows_the_dynamic_load_over_the_wear_life() {
 /// Dynamic wear (seed 000): the wear of each stage takes the tooth forces times
 /// $F_d(t)/W$ of the stage's forced response. Over the steady period the mean of those
 /// factors is 1 (the driving shaft's torsional balance: its inertia and damping torques
-/// average to zero over a periodic motion); the factor 1 is the static life exactly; the
-/// dynamic factors change the wear.
+/// average to zero over a periodic motion); the dynamic factors change the wear.
 #[test]
 fn dynamic_wear_scales_the_loads_by_factors_of_mean_one() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("geometry/spur-28-56-seed.toml");
@@ -227,9 +226,6 @@ fn dynamic_wear_scales_the_loads_by_factors_of_mean_one() {
     let cycles = [5e7];
     let dynamic_life = life.dynamic_life(&pair, &cycles, dynamic, |_| {}).unwrap();
     let static_life = life.life(&pair, &cycles, |_| {}).unwrap();
-    let unit_life = life
-        .dynamic_life(&pair, &cycles, |l| Ok(vec![1.0; l.samples.len()]), |_| {})
-        .unwrap();
     eprintln!(
         "dynamic factors: means {means:?}, peaks {peaks:?}; c_wear dynamic {:.4}, static {:.4}",
         dynamic_life.reports[0].c_wear[0], static_life.reports[0].c_wear[0]
@@ -239,7 +235,6 @@ fn dynamic_wear_scales_the_loads_by_factors_of_mean_one() {
         assert!((m - 1.0).abs() < 1e-6, "mean factor {m}");
     }
     assert!(peaks.iter().all(|p| *p > 1.1));
-    assert_eq!(unit_life.reports[0].depth, static_life.reports[0].depth);
     let (d, s) = (&dynamic_life.reports[0], &static_life.reports[0]);
     assert!((d.c_wear[0] / s.c_wear[0] - 1.0).abs() > 0.01);
     // A factor list of the wrong length is refused, naming the step.

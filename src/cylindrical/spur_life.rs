@@ -22,7 +22,7 @@ use super::gearing::CylindricalGearing;
 use super::ltca::{SpurContactModel, SpurLtcaOptions};
 use super::ltca_hunting::{HuntingLtca, HuntingSetup, ToothGaps};
 use super::pair_errors::{lubricant, modification, pair_composite_roughness, pitch_deviations};
-use super::wear_life::{WearLife, WearLifeParams, non_uniformity, wear_life, wear_life_with};
+use super::wear_life::{WearLife, WearLifeParams, non_uniformity, wear_life_with};
 use crate::error::Error;
 use crate::excitation::hunting::gcd;
 use crate::excitation::pitch_error::transverse_angles;
@@ -132,25 +132,19 @@ impl SpurLife {
         })
     }
 
-    /// The wear life reported at `cycles` (of the gear `operating.at`).
+    /// The wear life reported at `cycles` (of the gear `operating.at`), under the static
+    /// LTCA forces.
     ///
     /// # Errors
-    /// As [`wear_life`].
+    /// As [`super::wear_life::wear_life`].
     pub fn life(
         &self,
         pair: &CylindricalPair,
         cycles: &[f64],
         progress: impl FnMut(f64),
     ) -> Result<WearLife, Error> {
-        let params = self.wear_params(pair)?;
-        Ok(wear_life(
-            &self.model,
-            &self.setup,
-            &self.gaps,
-            &params,
-            cycles,
-            progress,
-        )?)
+        let unit = |l: &HuntingLtca| Ok(vec![1.0; l.samples.len()]);
+        self.dynamic_life(pair, cycles, unit, progress)
     }
 
     /// The wear life under the dynamic load of `dynamic` (see [`wear_life_with`]).
