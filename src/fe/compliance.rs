@@ -13,11 +13,16 @@
 //! listed twice gives two equal rows (a singular $C$).
 //!
 //! The directions are used as given (not normalized): with unit vectors $C$ is in mm/N.
-//! The right-hand sides are solved [`COMPLIANCE_BLOCK`] at a time, so the memory is
-//! that of the factor plus $n_{eq} \times$ `COMPLIANCE_BLOCK` values, whatever $m$.
+//! The right-hand sides are solved [`COMPLIANCE_BLOCK`] at a time, up to
+//! [`CONCURRENT_BLOCKS`] blocks side by side (one substitution per thread, each
+//! sequential inside: the supernodes of a 64-column substitution are too small for
+//! faer's parallel kernels to keep two cores busy, and a sequential substitution gives
+//! the same bits whatever the thread count), so the memory is that of the factor plus
+//! $n_{eq} \times$ `COMPLIANCE_BLOCK` values per concurrent block, whatever $m$.
 
 use faer::Mat;
 use nalgebra::{DMatrix, Vector3};
+use rayon::prelude::*;
 
 use super::FeError;
 use super::member_model::MemberModel;
@@ -25,6 +30,10 @@ use super::member_model::MemberModel;
 /// Right-hand sides per substitution: wide enough for faer's blocked supernodal
 /// solve, narrow enough that the dense block stays small beside the factor.
 pub const COMPLIANCE_BLOCK: usize = 64;
+
+/// Largest number of blocks substituted at once (bounds the extra memory on machines
+/// with many threads).
+pub const CONCURRENT_BLOCKS: usize = 4;
 
 /// The compliance matrix $C_{ij}$ (mm/N) of `model` at `nodes` along `directions`
 /// (one per node); see the module doc.
@@ -69,7 +78,12 @@ pub fn compliance_block(
     let (row_eqs, col_eqs) = (eqs(rows.0)?, eqs(cols.0)?);
     let (m, n) = (rows.0.len(), cols.0.len());
     let mut c = DMatrix::zeros(m, n);
-    for start in (0..n).step_by(COMPLIANCE_BLOCK) {
+    let starts: Vec<usize> = (0..n).step_by(COMPLIANCE_BLOCK).collect();
+    let side_by_side = rayon::current_num_threads().clamp(1, CONCURRENT_BLOCKS);
+    // Each substitution sequential inside, so that the result does not depend on the
+    // thread count.
+    let par = faer::Par::Seq;
+    let solve_block = |start: usize| -> Result<DMatrix<f64>, FeError> {
         let width = COMPLIANCE_BLOCK.min(n - start);
         let mut rhs = Mat::<f64>::zeros(n_eq, width);
         for j in 0..width {
@@ -80,13 +94,20 @@ pub fn compliance_block(
                 }
             }
         }
-        let x = model.solve_reduced(&rhs)?;
-        for j in 0..width {
-            for i in 0..m {
-                c[(i, start + j)] = (0..3)
-                    .filter_map(|k| row_eqs[i][k].map(|r| rows.1[i][k] * x[(r, j)]))
-                    .sum();
-            }
+        model.solve_reduced_in_place(rhs.as_mut(), par)?;
+        Ok(DMatrix::from_fn(m, width, |i, j| {
+            (0..3)
+                .filter_map(|k| row_eqs[i][k].map(|r| rows.1[i][k] * rhs[(r, j)]))
+                .sum()
+        }))
+    };
+    for chunk in starts.chunks(side_by_side) {
+        let blocks: Vec<DMatrix<f64>> = chunk
+            .par_iter()
+            .map(|&start| solve_block(start))
+            .collect::<Result<_, _>>()?;
+        for (&start, b) in chunk.iter().zip(&blocks) {
+            c.columns_mut(start, b.ncols()).copy_from(b);
         }
     }
     Ok(c)

@@ -197,6 +197,16 @@ impl MemberModel {
         self.cholesky.solve_many(rhs)
     }
 
+    /// [`MemberModel::solve_reduced`] in place, with the parallelism `par` inside the
+    /// substitution.
+    pub fn solve_reduced_in_place(
+        &self,
+        rhs: faer::MatMut<'_, f64>,
+        par: faer::Par,
+    ) -> Result<(), FeError> {
+        self.cholesky.solve_in_place_with(rhs, par)
+    }
+
     pub(crate) fn check_node(&self, what: &'static str, node: usize) -> Result<(), FeError> {
         if node >= self.nodes.len() {
             return Err(FeError::NodeOutOfRange {

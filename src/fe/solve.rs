@@ -26,7 +26,7 @@ use faer::sparse::SparseColMat;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, LltRef, SymmetricOrdering, factorize_symbolic_cholesky,
 };
-use faer::{Conj, Mat, MatMut, Side, get_global_parallelism};
+use faer::{Conj, Mat, MatMut, Par, Side, get_global_parallelism};
 
 use super::{FeError, FillPermutation};
 
@@ -212,6 +212,12 @@ impl Cholesky {
 
     /// Overwrites each column of `rhs` (equations x load cases) with $K^{-1}$ times it.
     pub fn solve_in_place(&self, rhs: MatMut<'_, f64>) -> Result<(), FeError> {
+        self.solve_in_place_with(rhs, get_global_parallelism())
+    }
+
+    /// [`Cholesky::solve_in_place`] with the parallelism `par` inside the substitution
+    /// (`Par::Seq` when the caller runs several substitutions side by side).
+    pub fn solve_in_place_with(&self, rhs: MatMut<'_, f64>, par: Par) -> Result<(), FeError> {
         let n = self.equations();
         if rhs.nrows() != n {
             return Err(FeError::DimensionMismatch {
@@ -220,7 +226,6 @@ impl Cholesky {
                 found: rhs.nrows(),
             });
         }
-        let par = get_global_parallelism();
         let mut mem = MemBuffer::try_new(
             self.symbolic
                 .inner
