@@ -4,16 +4,12 @@
 
 mod common_ccx;
 
+use common_ccx::{E, H, L, NU, P, timoshenko};
+
 use facegear::fe::hex20::{Integration, node_coordinates};
 use facegear::fe::{Dirichlet, IsotropicElastic, NodalLoad, SymbolicCholesky, assemble_hex20};
 use nalgebra::{Point3, Vector3};
 use std::collections::HashMap;
-
-const E: f64 = 210_000.0;
-const NU: f64 = 0.3;
-const L: f64 = 100.0;
-const H: f64 = 10.0;
-const P: f64 = 100.0;
 
 /// A box of n hexahedra per direction with 20-node connectivity (ccx order); nodes are
 /// the points of the half-step grid that some element uses.
@@ -182,14 +178,6 @@ fn native(c: &Cantilever, rule: Integration) -> (f64, Vec<Vector3<f64>>) {
         .expect("solve");
     let u = sys.displacements(&x).expect("u");
     (tip(c, &u), u)
-}
-
-/// Timoshenko: P L^3 / (3 E I) + P L / (kappa G A), kappa = 10 (1 + nu) / (12 + 11 nu).
-fn timoshenko() -> f64 {
-    let i = H * H.powi(3) / 12.0;
-    let g = E / (2.0 * (1.0 + NU));
-    let kappa = 10.0 * (1.0 + NU) / (12.0 + 11.0 * NU);
-    P * L.powi(3) / (3.0 * E * i) + P * L / (kappa * g * H * H)
 }
 
 /// With 2 elements through the depth the quadratic element bends without locking.

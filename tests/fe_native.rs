@@ -4,15 +4,14 @@
 
 mod common_ccx;
 
+use common_ccx::{E, H, L, NU, P, timoshenko};
+
 use facegear::fe::samples::BoxMesh;
 use facegear::fe::{
     Dirichlet, ElementKind, FeError, IsotropicElastic, NodalLoad, SymbolicCholesky, assemble, hex8,
 };
 use faer::Mat;
 use nalgebra::{DMatrix, Matrix3, Point3, Vector3};
-
-const E: f64 = 210_000.0;
-const NU: f64 = 0.3;
 
 /// A structured box mesh [0,lx]x[0,ly]x[0,lz], C3D8 corner order.
 /// Deterministic pseudo-random numbers in [-1, 1] (a fixed LCG).
@@ -193,10 +192,6 @@ struct Cantilever {
     tip: Vec<NodalLoad>,
 }
 
-const L: f64 = 100.0;
-const H: f64 = 10.0;
-const P: f64 = 100.0;
-
 /// 100 x 10 x 10 mm, clamped at x = 0, P in -z on the tip face as consistent nodal loads
 /// of a uniform traction.
 fn cantilever(n: [usize; 3]) -> Cantilever {
@@ -239,14 +234,6 @@ fn native_tip(c: &Cantilever, kind: ElementKind) -> f64 {
         .sqrt();
     assert!(res < 1e-9 * P, "residual {res:e}");
     tip_deflection(c, &sys.displacements(&x).expect("expand"))
-}
-
-/// Timoshenko: P L^3 / (3 E I) + P L / (kappa G A), kappa = 10 (1 + nu) / (12 + 11 nu).
-fn timoshenko() -> f64 {
-    let i = H * H.powi(3) / 12.0;
-    let g = E / (2.0 * (1.0 + NU));
-    let kappa = 10.0 * (1.0 + NU) / (12.0 + 11.0 * NU);
-    P * L.powi(3) / (3.0 * E * i) + P * L / (kappa * g * H * H)
 }
 
 #[test]

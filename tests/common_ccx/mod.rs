@@ -1,8 +1,25 @@
-//! The CalculiX side of the cantilever cross-checks (`fe_hex20`, `fe_native`): the deck
-//! tail after the `*NODE` and `*ELEMENT` blocks, and running ccx on a deck.
+//! The cantilever cross-checks of `fe_hex20` and `fe_native`: the beam (steel, length,
+//! square section, tip load) and its Timoshenko deflection, the CalculiX deck tail after
+//! the `*NODE` and `*ELEMENT` blocks, and running ccx on a deck.
 
 use facegear::fe::{Dirichlet, NodalLoad};
 use std::fmt::Write as _;
+
+/// Young's modulus (MPa) and Poisson's ratio of the beam.
+pub const E: f64 = 210_000.0;
+pub const NU: f64 = 0.3;
+/// Length, square section side (mm) and tip load (N).
+pub const L: f64 = 100.0;
+pub const H: f64 = 10.0;
+pub const P: f64 = 100.0;
+
+/// Timoshenko: P L^3 / (3 E I) + P L / (kappa G A), kappa = 10 (1 + nu) / (12 + 11 nu).
+pub fn timoshenko() -> f64 {
+    let i = H * H.powi(3) / 12.0;
+    let g = E / (2.0 * (1.0 + NU));
+    let kappa = 10.0 * (1.0 + NU) / (12.0 + 11.0 * NU);
+    P * L.powi(3) / (3.0 * E * i) + P * L / (kappa * g * H * H)
+}
 
 /// Appends the cantilever deck after the mesh: the tip node set `TIP`, the elastic steel
 /// on `EALL`, the clamp, the tip loads in z (written with `digits` decimals) and the
