@@ -53,7 +53,7 @@ use rayon::prelude::*;
 use super::ltca::{PositionSetup, SpurContactModel};
 use super::pair_errors::ProfileModification;
 use crate::excitation::hunting::gcd;
-use crate::excitation::pitch_error::{PitchDeviations, normal_factor};
+use crate::excitation::pitch_error::{PitchDeviations, mesh_gaps};
 use crate::stiffness::StiffnessError;
 
 /// The per-tooth additions to the rigid gaps (mm).
@@ -96,7 +96,6 @@ impl ToothGaps {
                 reason: format!("must be finite, got {scale}"),
             });
         }
-        let c = scale * normal_factor(alpha_t, beta_b);
         for (k, set) in sets.iter().enumerate() {
             if set.teeth() != self.pitch[k].len() {
                 return Err(StiffnessError::InvalidOption {
@@ -109,9 +108,8 @@ impl ToothGaps {
                     ),
                 });
             }
-            let sign = if k == 0 { -1.0 } else { 1.0 };
-            self.pitch[k] = set.cumulative().iter().map(|f| sign * c * f).collect();
         }
+        self.pitch = mesh_gaps(sets[0], sets[1], alpha_t, beta_b, scale);
         Ok(self)
     }
 }

@@ -230,6 +230,23 @@ impl PitchDeviations {
     }
 }
 
+/// The pitch deviations of the driving gear and of the driven gear as gaps of their
+/// loaded flanks along the line of action (mm, per tooth), times `scale`:
+/// $e_1(k) = -s F_{pk,1}\cos\alpha_t\cos\beta_b$, $e_2(k) = +s F_{pk,2}\cos\alpha_t
+/// \cos\beta_b$. A tooth ahead of its nominal place in its own sense of rotation
+/// ($F_{pk} > 0$) brings the driving gear's loaded flank into the mate (less gap) and
+/// takes the driven gear's loaded flank away from it (more gap).
+pub fn mesh_gaps(
+    driving: &PitchDeviations,
+    driven: &PitchDeviations,
+    alpha_t: f64,
+    beta_b: f64,
+    scale: f64,
+) -> [Vec<f64>; 2] {
+    let c = scale * normal_factor(alpha_t, beta_b);
+    [(driving, -c), (driven, c)].map(|(set, c)| set.cumulative().iter().map(|f| c * f).collect())
+}
+
 /// $\cos\alpha_t \cos\beta_b$: a pitch deviation on the transverse circle to the flank
 /// normal.
 pub fn normal_factor(alpha_t: f64, beta_b: f64) -> f64 {

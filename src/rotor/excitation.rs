@@ -49,7 +49,7 @@ use crate::cylindrical::potential_energy::mesh_stiffness;
 use crate::error::Error;
 use crate::excitation::FourierStiffness;
 use crate::excitation::hunting::gcd;
-use crate::excitation::pitch_error::{PitchDeviations, normal_factor};
+use crate::excitation::pitch_error::{PitchDeviations, mesh_gaps};
 use crate::rotor::geared::GearedRotor;
 use std::f64::consts::TAU;
 
@@ -265,10 +265,9 @@ impl MeshExcitation {
                 "the LTCA excitation already holds its pitch errors".into(),
             ));
         }
-        let c = scale * normal_factor(alpha_t, beta_b);
-        let (e1, e2) = (gear1.cumulative(), gear2.cumulative());
+        let [e1, e2] = mesh_gaps(gear1, gear2, alpha_t, beta_b, scale);
         for (j, e) in self.mesh_errors.iter_mut().enumerate() {
-            *e = c * (-e1[j % e1.len()] + e2[j % e2.len()]);
+            *e = e1[j % e1.len()] + e2[j % e2.len()];
         }
         Ok(self)
     }
