@@ -25,7 +25,7 @@ use super::pair_errors::{lubricant, modification, pair_composite_roughness, pitc
 use super::wear_life::{WearLife, WearLifeParams, non_uniformity, wear_life_with};
 use crate::error::Error;
 use crate::excitation::hunting::gcd;
-use crate::excitation::pitch_error::transverse_angles;
+use crate::excitation::pitch_error::{PitchDeviations, transverse_angles};
 use crate::gear_data::CylindricalPair;
 use crate::gear_data::cylindrical::{CylindricalPitchErrors, GearIndex};
 
@@ -75,34 +75,7 @@ impl SpurLife {
         }
         let mut model = SpurContactModel::new(pair, &options)?;
         let setup = HuntingSetup::new(&mut model, positions)?;
-        let mut gaps = setup.ideal_gaps();
-        gaps.modification = [
-            modification(pair, GearIndex::Gear1),
-            modification(pair, GearIndex::Gear2),
-        ];
-        let sets = [
-            pitch_deviations(pair, GearIndex::Gear1)?,
-            pitch_deviations(pair, GearIndex::Gear2)?,
-        ];
-        let has_pitch_errors = sets.iter().any(Option::is_some);
-        if pitch_error_scale != 0.0 && has_pitch_errors {
-            let (alpha_t, beta_b) = transverse_angles(pair.pressure_angle(), pair.helix_angle());
-            let zero = |k: usize| {
-                crate::excitation::pitch_error::PitchDeviations::from_measured(&vec![
-                    0.0;
-                    setup.teeth[k]
-                ])
-            };
-            let s1 = match &sets[0] {
-                Some(s) => s.clone(),
-                None => zero(0)?,
-            };
-            let s2 = match &sets[1] {
-                Some(s) => s.clone(),
-                None => zero(1)?,
-            };
-            gaps = gaps.with_pitch([&s1, &s2], alpha_t, beta_b, pitch_error_scale)?;
-        }
+        let (gaps, has_pitch_errors) = pair_gaps(&setup, pair, pitch_error_scale)?;
         Ok(Self {
             model,
             setup,
@@ -262,8 +235,7 @@ pub fn hunting_study(
         for r in 0..realizations {
             let variant = design_variant(pair, teeth, r as u64);
             if r > 0 {
-                let fresh = SpurLife::gaps_for(&life, &variant)?;
-                life.gaps = fresh;
+                life.gaps = pair_gaps(&life.setup, &variant, 1.0)?.0;
             }
             let w = life.life(&variant, &[cycles], |_| {})?;
             let rep = &w.reports[0];
@@ -283,21 +255,31 @@ pub fn hunting_study(
     Ok(out)
 }
 
-impl SpurLife {
-    /// The gaps of `pair` (same teeth and geometry as this model) at pitch-error
-    /// scale 1.
-    fn gaps_for(life: &SpurLife, pair: &CylindricalPair) -> Result<ToothGaps, Error> {
+/// The gaps of `pair` on `setup` (a model of the same teeth and geometry): its flank
+/// modifications and its pitch deviations times `scale` (a gear without deviations
+/// takes none), and whether the file has pitch deviations on either gear.
+fn pair_gaps(
+    setup: &HuntingSetup,
+    pair: &CylindricalPair,
+    scale: f64,
+) -> Result<(ToothGaps, bool), Error> {
+    let mut gaps = setup.ideal_gaps();
+    gaps.modification = [
+        modification(pair, GearIndex::Gear1),
+        modification(pair, GearIndex::Gear2),
+    ];
+    let sets = [
+        pitch_deviations(pair, GearIndex::Gear1)?,
+        pitch_deviations(pair, GearIndex::Gear2)?,
+    ];
+    let has_pitch_errors = sets.iter().any(Option::is_some);
+    if scale != 0.0 && has_pitch_errors {
+        let [s1, s2] = [0, 1].map(|k| match &sets[k] {
+            Some(s) => Ok(s.clone()),
+            None => PitchDeviations::from_measured(&vec![0.0; setup.teeth[k]]),
+        });
         let (alpha_t, beta_b) = transverse_angles(pair.pressure_angle(), pair.helix_angle());
-        let mut gaps = life.setup.ideal_gaps();
-        gaps.modification = life.gaps.modification;
-        let s1 = pitch_deviations(pair, GearIndex::Gear1)?;
-        let s2 = pitch_deviations(pair, GearIndex::Gear2)?;
-        match (s1, s2) {
-            (Some(a), Some(b)) => Ok(gaps.with_pitch([&a, &b], alpha_t, beta_b, 1.0)?),
-            _ => Err(Error::Check {
-                step: "hunting study",
-                reason: "a design variant has no pitch errors".into(),
-            }),
-        }
+        gaps = gaps.with_pitch([&s1?, &s2?], alpha_t, beta_b, scale)?;
     }
+    Ok((gaps, has_pitch_errors))
 }
