@@ -19,7 +19,7 @@
 //! `study_z1`, `study_z2`, `study_c_ht`, `study_c_wear_mean`, `study_c_wear_std`.
 
 use super::create_dir;
-use super::ltca_report::{ltca_options, spur_pair};
+use super::ltca_report::{SpurModelArgs, ltca_options, spur_pair};
 use crate::cylindrical::spur_life::{HuntingDesign, SpurLife, hunting_study};
 use crate::cylindrical::wear_life::{WearLife, check_cycles};
 use crate::error::Error;
@@ -27,7 +27,6 @@ use crate::io::csv_table::CsvTable;
 use crate::io::heatmap::plot_cell_map_png;
 use crate::io::plot::{Series, plot_lines_png};
 use crate::io::summary::Summary;
-use crate::mesh::MeshDensity;
 use std::path::{Path, PathBuf};
 
 /// Seed 000's table 3 (and figure 13): 27/56, 26/56, 24/56, 28/56, 28/28.
@@ -47,15 +46,8 @@ pub struct CylindricalWearArgs {
     /// Ignore the pair file's pitch errors (the seed's traditional model).
     #[arg(long = "no-pitch-error")]
     pub no_pitch_error: bool,
-    /// Mesh positions per mesh cycle of the LTCA.
-    #[arg(long, default_value_t = 20)]
-    pub positions: usize,
-    /// Elements per tooth, face width x height x thickness.
-    #[arg(long, default_value = "8x16x3")]
-    pub density: MeshDensity,
-    /// Teeth meshed per gear (0: chosen from the contact ratio).
-    #[arg(long, default_value_t = 0)]
-    pub teeth: usize,
+    #[command(flatten)]
+    pub model: SpurModelArgs,
     /// Also run the hunting-tooth study over seed 000's designs.
     #[arg(long = "hunting-study")]
     pub hunting_study: bool,
@@ -83,9 +75,9 @@ pub fn run(args: &CylindricalWearArgs) -> Result<(), Error> {
         });
     }
     let pair = spur_pair(args.pair.as_deref())?;
-    let options = ltca_options(args.density, args.teeth, "none")?;
+    let options = ltca_options(args.model.density, args.model.teeth, "none")?;
     let scale = if args.no_pitch_error { 0.0 } else { 1.0 };
-    let life = SpurLife::new(&pair, &options, args.positions, scale)?;
+    let life = SpurLife::new(&pair, &options, args.model.positions, scale)?;
     // Checks the wear data before the long work.
     life.wear_params(&pair)?;
     let progress = bar(1000, "wear life");
@@ -105,7 +97,7 @@ pub fn run(args: &CylindricalWearArgs) -> Result<(), Error> {
             &SEED_000_DESIGNS,
             args.realizations,
             &options,
-            args.positions,
+            args.model.positions,
             last,
             move |done, _| p.set_position(done as u64),
         );

@@ -26,6 +26,21 @@ use std::path::{Path, PathBuf};
 pub struct CylindricalLtcaArgs {
     /// Cylindrical spur pair file (default: the embedded seed-000 28/56 pair).
     pub pair: Option<PathBuf>,
+    #[command(flatten)]
+    pub model: SpurModelArgs,
+    /// Local contact compliance: `none` or `seed001`.
+    #[arg(long, default_value = "none")]
+    pub local: String,
+    /// Scale of the pair file's pitch errors (0: none).
+    #[arg(long = "pitch-error-scale", default_value_t = 1.0)]
+    pub pitch_error_scale: f64,
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+}
+
+/// The spur LTCA model of the command line (shared by `ltca` and `wear`).
+#[derive(Debug, clap::Args)]
+pub struct SpurModelArgs {
     /// Mesh positions per mesh cycle.
     #[arg(long, default_value_t = 20)]
     pub positions: usize,
@@ -35,14 +50,6 @@ pub struct CylindricalLtcaArgs {
     /// Teeth meshed per gear (0: 3 for a contact ratio up to 2, 5 up to 4).
     #[arg(long, default_value_t = 0)]
     pub teeth: usize,
-    /// Local contact compliance: `none` or `seed001`.
-    #[arg(long, default_value = "none")]
-    pub local: String,
-    /// Scale of the pair file's pitch errors (0: none).
-    #[arg(long = "pitch-error-scale", default_value_t = 1.0)]
-    pub pitch_error_scale: f64,
-    #[arg(long, default_value = "out")]
-    pub out: PathBuf,
 }
 
 /// The LTCA options of the command line.
@@ -84,7 +91,9 @@ pub(super) fn check_scale(scale: f64) -> Result<(), Error> {
     } else {
         Err(Error::Check {
             step: "command line",
-            reason: format!("--pitch-error-scale must be zero or positive, got {scale}"),
+            reason: format!(
+                "the pitch-error scale (--pitch-error-scale) must be zero or positive, got {scale}"
+            ),
         })
     }
 }
@@ -92,9 +101,14 @@ pub(super) fn check_scale(scale: f64) -> Result<(), Error> {
 /// Runs `facegear cylindrical ltca`.
 pub fn run_ltca(args: &CylindricalLtcaArgs) -> Result<(), Error> {
     check_scale(args.pitch_error_scale)?;
-    let options = ltca_options(args.density, args.teeth, &args.local)?;
+    let options = ltca_options(args.model.density, args.model.teeth, &args.local)?;
     let pair = spur_pair(args.pair.as_deref())?;
-    let life = SpurLife::new(&pair, &options, args.positions, args.pitch_error_scale)?;
+    let life = SpurLife::new(
+        &pair,
+        &options,
+        args.model.positions,
+        args.pitch_error_scale,
+    )?;
     let ltca = life
         .setup
         .solve(&life.model, &life.gaps, life.setup.meshes)?;

@@ -83,13 +83,7 @@ struct State {
 
 /// Runs the command.
 pub fn run(args: &RotorArgs) -> Result<(), Error> {
-    check_scale(args.pitch_error_scale).map_err(|_| Error::Check {
-        step: "command line",
-        reason: format!(
-            "the pitch-error scale must be zero or positive, got {}",
-            args.pitch_error_scale
-        ),
-    })?;
+    check_scale(args.pitch_error_scale)?;
     let ltca = match args.stiffness.to_ascii_lowercase().as_str() {
         "ltca" => true,
         "pe" => false,
@@ -178,14 +172,16 @@ pub fn run(args: &RotorArgs) -> Result<(), Error> {
         let gearing = CylindricalGearing::try_new(&pair)?;
         let mut exc = MeshExcitation::potential_energy(&gearing, args.samples_per_mesh)?;
         if args.pitch_error_scale != 0.0 {
-            let sets = [GearIndex::Gear1, GearIndex::Gear2]
-                .map(|g| crate::cylindrical::pair_errors::pitch_deviations(&pair, g));
-            let [Ok(Some(s1)), Ok(Some(s2))] = sets else {
-                return Err(Error::Check {
-                    step: "pitch errors",
-                    reason: "the pair's pitch deviations could not be generated".into(),
-                });
+            // `with_default_pitch_errors` gave both gears a set.
+            let set = |g: GearIndex| -> Result<_, Error> {
+                crate::cylindrical::pair_errors::pitch_deviations(&pair, g)?.ok_or_else(|| {
+                    Error::Check {
+                        step: "pitch errors",
+                        reason: format!("{g:?} has no pitch deviations"),
+                    }
+                })
             };
+            let (s1, s2) = (set(GearIndex::Gear1)?, set(GearIndex::Gear2)?);
             let (at, bb) = transverse_angles(rotor.pressure_angle, rotor.helix_angle);
             exc = exc.with_pitch_errors(&s1, &s2, at, bb, args.pitch_error_scale)?;
         }
