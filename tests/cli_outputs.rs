@@ -427,6 +427,9 @@ fn stiffness_writes_the_curve_its_fit_and_the_model_figures() {
     ] {
         assert!(num(k) >= 0.0, "{k}");
     }
+    // Each member factored once, condensed, released before the other's factorization.
+    assert_eq!(num("factorizations"), 2.0);
+    assert!(num("compliance_nodes") > 0.0);
     let csv = std::fs::read_to_string(out.join("stiffness.csv")).unwrap();
     assert_eq!(csv.lines().count(), 11);
     assert!(csv.starts_with("position,t_over_tm,km_n_per_m,fit_n_per_m"));

@@ -295,3 +295,71 @@ fn calculix_comparison_matches_the_committed_reference() {
         );
     }
 }
+
+/// $f(h) = f_0 + C h^p$ through three samples $(h_i, f_i)$, $h_1 > h_2 > h_3$ (ratios
+/// need not be equal): $p$ by bisection on
+/// $(f_1 - f_2)/(f_2 - f_3) = (h_1^p - h_2^p)/(h_2^p - h_3^p)$, then $C$ and $f_0$
+/// (Richardson extrapolation with the observed order; Roache 1998, *Verification and
+/// Validation in Computational Science and Engineering*, §5.4). `None` when the
+/// samples do not converge monotonically.
+fn richardson(h: [f64; 3], f: [f64; 3]) -> Option<(f64, f64)> {
+    let (d12, d23) = (f[0] - f[1], f[1] - f[2]);
+    if d12 == 0.0 || d23 == 0.0 || d12.signum() != d23.signum() {
+        return None;
+    }
+    let target = d12 / d23;
+    let ratio = |p: f64| (h[0].powf(p) - h[1].powf(p)) / (h[1].powf(p) - h[2].powf(p));
+    let (mut lo, mut hi) = (0.05, 8.0);
+    if (ratio(lo) - target).signum() == (ratio(hi) - target).signum() {
+        return None;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if (ratio(mid) - target).signum() == (ratio(lo) - target).signum() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let p = 0.5 * (lo + hi);
+    let c = d23 / (h[1].powf(p) - h[2].powf(p));
+    Some((f[2] - c * h[2].powf(p), p))
+}
+
+#[test]
+fn richardson_recovers_a_known_limit() {
+    // f = 3 + 2 h^1.7 at unequal ratios.
+    let h: [f64; 3] = [1.0 / 8.0, 1.0 / 12.0, 1.0 / 16.0];
+    let f = h.map(|x| 3.0 + 2.0 * x.powf(1.7));
+    let (f0, p) = richardson(h, f).expect("converges");
+    assert!(
+        (f0 - 3.0).abs() < 1e-9 && (p - 1.7).abs() < 1e-6,
+        "{f0} {p}"
+    );
+    assert!(richardson(h, [1.0, 2.0, 1.5]).is_none());
+}
+
+/// The refinement family 8x14x2, 12x21x3, 16x28x4 (every direction refined by 1.5 and
+/// 4/3): native and ccx k_m at each, both extrapolated by [`richardson`].
+#[test]
+#[ignore = "runs CalculiX (ccx) on three densities, the finest for minutes"]
+fn calculix_refinement_study() {
+    let family = [(8, 14, 2), (12, 21, 3), (16, 28, 4)];
+    let mut runs = Vec::new();
+    for &(w, h, t) in &family {
+        let t0 = std::time::Instant::now();
+        let r = native_and_ccx(w, h, t);
+        eprintln!(
+            "{w}x{h}x{t}: native {:.5e} ccx {:.5e} N/mm ({:+.4}) in {:.0} s",
+            r[0],
+            r[1],
+            r[0] / r[1] - 1.0,
+            t0.elapsed().as_secs_f64()
+        );
+        runs.push(r);
+    }
+    let h = family.map(|(w, _, _)| 1.0 / w as f64);
+    let native = richardson(h, [runs[0][0], runs[1][0], runs[2][0]]);
+    let ccx = richardson(h, [runs[0][1], runs[1][1], runs[2][1]]);
+    eprintln!("extrapolated: native {native:?}, ccx {ccx:?}");
+}

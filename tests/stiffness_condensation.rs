@@ -15,7 +15,8 @@ use facegear::fe::samples::BoxMesh;
 use facegear::fe::{ElementKind, IsotropicElastic};
 use facegear::mesh::MeshDensity;
 use facegear::stiffness::{
-    ComplianceMethod, StiffnessCurve, StiffnessOptions, mesh_stiffness_curve,
+    ComplianceMethod, FactorRetention, Member, StiffnessCurve, StiffnessOptions,
+    mesh_stiffness_curve,
 };
 use facegear::tca::{TcaOptions, run_tca};
 use nalgebra::Vector3;
@@ -53,13 +54,13 @@ fn curve(
         dens.width,
         dens.height,
         dens.thickness,
-        model.factor_seconds,
-        model.solve_seconds,
+        model.factor_seconds(),
+        model.solve_seconds(),
         model.compliance_nodes(),
         model.condensed_values(),
         model.nnz_l()
     );
-    (c, model.solve_seconds)
+    (c, model.solve_seconds())
 }
 
 fn assert_curves_agree(teeth: usize, dens: MeshDensity, positions: usize) {
@@ -162,4 +163,62 @@ fn condensed_curve_is_the_same_for_one_and_two_threads() {
     assert_eq!(one.km, two.km);
     assert!(one.positions == two.positions, "contact forces differ");
     eprintln!("threads check {:.1} s", t.elapsed().as_secs_f64());
+}
+
+/// The curve of a model whose factors are released after the condensation against
+/// the one that keeps them, on the same meshes in the same run: equal to round-off at
+/// every position. With a cut-off small enough that positions double it (candidate
+/// nodes outside the condensed set), the released members are factored again and
+/// condensed over all their nodes, and the curve still agrees.
+#[test]
+fn released_factors_give_the_curve_of_kept_ones() {
+    let d = drive();
+    let o = mesh_options(3, density(8, 14, 2));
+    let (pinion, face) = members(&d, &o);
+    let tca = run_tca(&d, &TcaOptions::default()).expect("tca");
+    for cutoff in [0.02, 0.0015] {
+        let run = |retention: FactorRetention| {
+            let mut model = contact_model(&d, &o, &pinion, &face);
+            model.set_factor_retention(retention);
+            let mut contact = exact_gaps(&d);
+            contact.cutoff = cutoff;
+            let so = StiffnessOptions {
+                positions: 6,
+                contact,
+                fourier_order: 1,
+            };
+            let c = mesh_stiffness_curve(&mut model, &d, &tca, &so, &mut |_, _| {}).expect("curve");
+            let doubled = c.positions.iter().filter(|p| p.cutoff > cutoff).count();
+            (
+                c.km,
+                model.factorizations(),
+                doubled,
+                model.held_model(Member::Pinion).is_some(),
+            )
+        };
+        let (kept, kept_f, kept_doubled, kept_held) = run(FactorRetention::Keep);
+        let (released, released_f, doubled, released_held) = run(FactorRetention::Release);
+        eprintln!(
+            "cutoff {cutoff}: factorizations kept {kept_f:?} released {released_f:?}, \
+             {doubled} positions doubled the cut-off"
+        );
+        assert_eq!(kept_f, (1, 1));
+        assert!(kept_held && !released_held);
+        assert_eq!(kept_doubled, doubled);
+        if cutoff < 0.01 {
+            assert!(doubled > 0, "the small cut-off was never doubled");
+            assert!(
+                released_f.0 + released_f.1 > 2,
+                "no member was factored again"
+            );
+        } else {
+            assert_eq!(released_f, (1, 1));
+        }
+        for (k, (a, b)) in kept.iter().zip(&released).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-10 * a,
+                "position {k}: kept {a} released {b}"
+            );
+        }
+    }
 }

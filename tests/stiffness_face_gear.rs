@@ -145,7 +145,10 @@ fn stiffness_curve_balances_the_torque_and_hands_the_load_over() {
     eprintln!(
         "k_m over the cycle: mean {mean:.4e}, min {lo:.4e}, max {hi:.4e} N/mm; fit k0 {:.4e}, rms rel {:.3e}; \
          solve {:.2} s, factor {:.2} s",
-        curve.fit.mean, curve.fit.residual_rms_rel, model.solve_seconds, model.factor_seconds
+        curve.fit.mean,
+        curve.fit.residual_rms_rel,
+        model.solve_seconds(),
+        model.factor_seconds()
     );
     for (k, p) in curve.positions.iter().enumerate() {
         eprintln!(
@@ -196,7 +199,7 @@ fn coupled_penalty_model_reproduces_the_influence_coefficient_solution() {
             .solve_position(&placement, phi1, phi2, &opts, k)
             .expect("solve");
         let check = facegear::stiffness::penalty::penalty_cross_check(
-            &model, &placement, &ic, opts.local, opts.gaps,
+            &mut model, &placement, &ic, opts.local, opts.gaps,
         )
         .expect("penalty");
         let ic_forces: Vec<f64> = ic

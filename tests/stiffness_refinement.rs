@@ -44,9 +44,9 @@ fn km_at(d: &FaceGearDrive, density: (usize, usize, usize)) -> Vec<f64> {
     let curve = mesh_stiffness_curve(&mut model, d, &tca, &so, &mut |_, _| {}).expect("curve");
     eprintln!(
         "{density:?}: {} equations, factor {:.2} s, solve {:.2} s, k_m {:?}",
-        model.pinion.equations() + model.face_gear.equations(),
-        model.factor_seconds,
-        model.solve_seconds,
+        model.equations(),
+        model.factor_seconds(),
+        model.solve_seconds(),
         curve.km
     );
     curve.km

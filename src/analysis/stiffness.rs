@@ -18,8 +18,8 @@ use crate::mesh::assembly::mesh_angles;
 use crate::mesh::{MemberMesh, MeshOptions, MeshPosition, mesh_face_gear, mesh_pinion};
 use crate::stiffness::calculix::run_calculix_with_timeout;
 use crate::stiffness::{
-    ContactModel, ContactOptions, GapGeometry, LocalCompliance, StiffnessCurve, StiffnessOptions,
-    mesh_stiffness_curve,
+    ContactModel, ContactOptions, FactorRetention, GapGeometry, LocalCompliance, StiffnessCurve,
+    StiffnessOptions, mesh_stiffness_curve,
 };
 use crate::tca::{MeshPlacement, TcaOptions, TcaResult, run_tca};
 use crate::wear::{WearMap, WearOptions, WearResult};
@@ -74,6 +74,10 @@ pub struct CurveRun {
     pub solve_seconds: f64,
     pub nnz_l: usize,
     pub equations: usize,
+    /// Factorizations of both members (2 unless a released member was needed again).
+    pub factorizations: usize,
+    /// Flank nodes condensed, both members.
+    pub compliance_nodes: usize,
     /// Peak resident memory per phase (factor, condensation, contact).
     pub memory: crate::fe::memory::PhasePeaks,
 }
@@ -120,11 +124,19 @@ fn run_curve(
     compare: bool,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<(CurveRun, Option<CcxComparison>), AnalysisError> {
+    // The CalculiX comparison solves position 0 again with the deck's faceted gaps
+    // (other candidate nodes): the factors stay for it.
+    let retention = if compare {
+        FactorRetention::Keep
+    } else {
+        FactorRetention::Release
+    };
     with_curve(
         drive,
         tca,
         settings,
         deviation,
+        retention,
         progress,
         |model, members, curve| {
             let ccx = if compare {
@@ -136,11 +148,19 @@ fn run_curve(
                 CurveRun {
                     label: label.to_string(),
                     curve,
-                    factor_seconds: model.factor_seconds,
-                    solve_seconds: model.solve_seconds,
+                    factor_seconds: model.factor_seconds(),
+                    solve_seconds: model.solve_seconds(),
                     nnz_l: model.nnz_l(),
-                    equations: model.pinion.equations() + model.face_gear.equations(),
-                    memory: model.memory,
+                    equations: model.equations(),
+                    factorizations: {
+                        let (p, g) = model.factorizations();
+                        p + g
+                    },
+                    compliance_nodes: {
+                        let (p, g) = model.compliance_nodes();
+                        p + g
+                    },
+                    memory: model.memory(),
                 },
                 ccx,
             ))
@@ -148,13 +168,15 @@ fn run_curve(
     )
 }
 
-/// Meshes both members with `deviation`, factors them, solves the loaded contact over
-/// the cycle and hands the model, the meshes and the curve to `then`.
+/// Meshes both members with `deviation`, factors them (keeping the factors or not by
+/// `retention`), solves the loaded contact over the cycle and hands the model, the
+/// meshes and the curve to `then`.
 pub(crate) fn with_curve<R>(
     drive: &FaceGearDrive,
     tca: &TcaResult,
     settings: &StiffnessSettings,
     deviation: &dyn FlankDeviation,
+    retention: FactorRetention,
     progress: &mut dyn FnMut(usize, usize),
     then: impl FnOnce(
         &mut ContactModel<'_>,
@@ -173,6 +195,7 @@ pub(crate) fn with_curve<R>(
         settings.element,
         settings.points_per_edge,
     )?;
+    model.set_factor_retention(retention);
     let curve = mesh_stiffness_curve(&mut model, drive, tca, &settings.options, progress)?;
     then(&mut model, (&pinion, &face_gear), curve)
 }

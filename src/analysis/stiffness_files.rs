@@ -2,7 +2,8 @@
 //! [--worn-cycles N] [--teeth N] [--density WxHxT] [--compare-ccx]`.
 //!
 //! Both members are meshed (new flanks, and worn after `N` cycles of the staged wear
-//! model when `--worn-cycles` is given), factored once, and the loaded contact is
+//! model when `--worn-cycles` is given), factored and condensed one after the other
+//! (the factor released before the next member's), and the loaded contact is
 //! solved by influence coefficients at `K` positions over a mesh cycle
 //! ([`crate::stiffness`]); $k_m(t)$ and its Fourier series are written as
 //! `stiffness.csv`, `stiffness.png` and `summary.json` (`positions`,
@@ -10,6 +11,8 @@
 //! `fourier_a_n_per_m`, `fourier_b_n_per_m`, `fourier_order`, `fourier_fit_rms_rel`,
 //! `km_amplitude_rel`, `factor_seconds`, `solve_seconds`, `nnz_l`, `factor_peak_memory_mb`,
 //! `condensation_peak_memory_mb`, `contact_peak_memory_mb`, `peak_memory_mb`,
+//! `equations`, `factorizations` (of both members: 2 unless a released member was
+//! needed again), `compliance_nodes` (flank nodes condensed, both members),
 //! the same `worn_*` keys for the worn flanks, and with `--compare-ccx`
 //! `ccx_km_n_per_m`, `ccx_seconds`, `km_rel_diff_vs_ccx`, `rotation_rel_diff_vs_ccx`).
 //!
@@ -67,6 +70,11 @@ impl FaceGearStiffness {
             run.memory.contact_mb,
         )?;
         s.set_u64(format!("{prefix}equations"), run.equations as u64);
+        s.set_u64(format!("{prefix}factorizations"), run.factorizations as u64);
+        s.set_u64(
+            format!("{prefix}compliance_nodes"),
+            run.compliance_nodes as u64,
+        );
         let max_p = c
             .positions
             .iter()

@@ -46,7 +46,7 @@ use crate::mesh::MemberMesh;
 use crate::stiffness::tooth_stress::{
     FaceForce, RootStress, body_stresses, nodal_loads, root_stresses,
 };
-use crate::stiffness::{ContactModel, LoadedPosition, StiffnessCurve};
+use crate::stiffness::{ContactModel, FactorRetention, LoadedPosition, Member, StiffnessCurve};
 use crate::tca::TcaResult;
 use crate::wear::WearResult;
 
@@ -155,15 +155,26 @@ fn member_forces(positions: &[LoadedPosition], pinion: bool) -> Vec<PositionForc
 
 /// Stresses of one member over the positions of `curve`.
 fn member_stress(
-    model: &ContactModel<'_>,
+    model: &mut ContactModel<'_>,
     mesh: &MemberMesh,
     curve: &StiffnessCurve,
     pinion: bool,
 ) -> Result<MemberStress, AnalysisError> {
-    let (fe, flanks) = if pinion {
-        (&model.pinion, &model.geometry.pinion_flanks)
+    let member = if pinion {
+        Member::Pinion
     } else {
-        (&model.face_gear, &model.geometry.face_gear_flanks)
+        Member::FaceGear
+    };
+    model.member_model(member)?;
+    let model = &*model;
+    let fe = model.held_model(member).ok_or(AnalysisError::Empty {
+        stage: "stress",
+        what: "factored member model",
+    })?;
+    let flanks = if pinion {
+        &model.geometry.pinion_flanks
+    } else {
+        &model.geometry.face_gear_flanks
     };
     let inward = |n: usize| {
         flanks
@@ -234,6 +245,7 @@ fn run_state(
         tca,
         settings,
         deviation,
+        FactorRetention::Keep,
         progress,
         |model, (p, g), curve| {
             let pinion = member_stress(model, p, &curve, true)?;

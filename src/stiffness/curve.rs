@@ -98,6 +98,8 @@ impl StiffnessCurve {
 
 /// The mesh stiffness over one cycle of the drive whose unloaded TCA is `tca` (run with
 /// the flanks the model was meshed with); `progress(done, total)` after each position.
+/// The members are condensed onto the flank nodes of all positions' candidates first
+/// ([`ContactModel::condense_for`]), then the positions are solved.
 pub fn mesh_stiffness_curve(
     model: &mut ContactModel<'_>,
     drive: &FaceGearDrive,
@@ -108,9 +110,12 @@ pub fn mesh_stiffness_curve(
     options.check()?;
     let k_total = options.positions;
     let placement = MeshPlacement::new(drive, &tca.options.misalignment);
+    let angles = (0..k_total)
+        .map(|k| mesh_angles(drive, tca, MeshPosition { k, of: k_total }))
+        .collect::<Result<Vec<_>, _>>()?;
+    model.condense_for(&placement, &angles, &options.contact)?;
     let mut positions = Vec::with_capacity(k_total);
-    for k in 0..k_total {
-        let (phi1, phi2) = mesh_angles(drive, tca, MeshPosition { k, of: k_total })?;
+    for (k, &(phi1, phi2)) in angles.iter().enumerate() {
         positions.push(model.solve_position(&placement, phi1, phi2, &options.contact, k)?);
         progress(k + 1, k_total);
     }

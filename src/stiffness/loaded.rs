@@ -2,7 +2,12 @@
 //!
 //! Each member is assembled and factored once, clamped at its hub, in its own frame
 //! ([`MemberModel`]); small strain makes its compliance at flank points independent of
-//! the mesh position. At a position the candidate points ([`super::candidates`]) carry
+//! the mesh position. A curve first gathers the candidates of all its positions and
+//! condenses each member onto their flank nodes, one member after the other
+//! ([`ContactModel::condense_for`]); with [`FactorRetention::Release`] a member's factor
+//! is dropped before the next member is assembled, so the peak memory is one member's
+//! factor and assembly beside the compliance matrices, not both factors (measured on
+//! the seed model in [`crate::fe::memory`]). At a position the candidate points ([`super::candidates`]) carry
 //! the normal forces $F_i$: on the pinion spread over the four nodes $a$ of its face
 //! with the bilinear weights $v_{ia}$ (into the pinion), on the face gear over the four
 //! nodes $a$ of the opposing face with weights $w_{ia}$ (into the face gear). The gap
@@ -185,6 +190,10 @@ impl CompliancePool {
                 .get_or_insert_with(|| FlankCondenser::new(model))
                 .add(model, &new_nodes, &new_dirs)?,
         };
+        if old == 0 {
+            self.c = cols;
+            return Ok(());
+        }
         let all = self.nodes.len();
         let mut c = DMatrix::zeros(all, all);
         c.view_mut((0, 0), (old, old)).copy_from(&self.c);
@@ -194,6 +203,15 @@ impl CompliancePool {
             .copy_from(&cols.view((0, 0), (old, new_nodes.len())).transpose());
         self.c = c;
         Ok(())
+    }
+
+    /// The held nodes with their directions, in the pool's order.
+    fn held(&self) -> Vec<(usize, Vector3<f64>)> {
+        self.nodes
+            .iter()
+            .copied()
+            .zip(self.dirs.iter().copied())
+            .collect()
     }
 
     /// Row (and column) of `node` in the pool's matrix, once [`Self::ensure`]d.
@@ -219,25 +237,142 @@ impl CompliancePool {
     }
 }
 
-/// Both members as factored FE models with their flank geometry.
+/// Whether a member keeps its Cholesky factor once its flank compliance is condensed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FactorRetention {
+    /// Both factors stay for later solves on the bodies (the stresses, the coupled
+    /// penalty model of [`super::penalty`], new candidate nodes at no refactorization).
+    #[default]
+    Keep,
+    /// A member's factor and assembled stiffness are dropped as soon as its flank
+    /// compliance is condensed ([`ContactModel::condense_for`]): one member's factor is
+    /// in memory at a time. A later position that reaches a node outside the condensed
+    /// set (a doubled cut-off) re-assembles and re-factors that member and condenses it
+    /// again over all its nodes ([`ContactModel::factorizations`] counts them).
+    Release,
+}
+
+/// Which member of the pair.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Member {
+    Pinion,
+    FaceGear,
+}
+
+/// One member: its mesh, its FE model while held, its flank compliance.
+struct Body<'a> {
+    mesh: &'a MemberMesh,
+    model: Option<MemberModel>,
+    pool: CompliancePool,
+    equations: usize,
+    nnz_l: usize,
+    factorizations: usize,
+}
+
+impl<'a> Body<'a> {
+    fn new(mesh: &'a MemberMesh) -> Self {
+        Self {
+            mesh,
+            model: None,
+            pool: CompliancePool::default(),
+            equations: 0,
+            nnz_l: 0,
+            factorizations: 0,
+        }
+    }
+}
+
+/// The material, element and bookkeeping every member's factorization shares.
+struct FactorContext {
+    material: IsotropicElastic,
+    element: ElementKind,
+    retention: FactorRetention,
+    factor_seconds: f64,
+    solve_seconds: f64,
+    memory: PhasePeaks,
+}
+
+impl FactorContext {
+    /// The member's model, assembled and factored if it is not held.
+    fn factored<'b>(&mut self, body: &'b mut Body<'_>) -> Result<&'b MemberModel, StiffnessError> {
+        if body.model.is_none() {
+            let t = Instant::now();
+            let model = PhasePeaks::measure(&mut self.memory.factor_mb, || {
+                MemberModel::from_mesh(body.mesh, &self.material, self.element)
+            })?;
+            self.factor_seconds += t.elapsed().as_secs_f64();
+            body.equations = model.equations();
+            body.nnz_l = model.cholesky.nnz_l();
+            body.factorizations += 1;
+            body.model = Some(model);
+        }
+        body.model.as_ref().ok_or(StiffnessError::InvalidOption {
+            field: "member model",
+            reason: "the factorization left no model".into(),
+        })
+    }
+
+    /// Adds the compliance of the `wanted` flank nodes to the member's pool.
+    fn ensure(
+        &mut self,
+        body: &mut Body<'_>,
+        wanted: Vec<(usize, Vector3<f64>)>,
+    ) -> Result<(), StiffnessError> {
+        if wanted.iter().all(|(n, _)| body.pool.slot(*n).is_some()) {
+            return Ok(());
+        }
+        let mut wanted = wanted;
+        if body.model.is_none() && !body.pool.nodes.is_empty() {
+            // Released: the pool is rebuilt over its nodes and the new ones.
+            let held = body.pool.held();
+            body.pool = CompliancePool {
+                method: body.pool.method,
+                ..CompliancePool::default()
+            };
+            wanted = held.into_iter().chain(wanted).collect();
+        }
+        self.factored(body)?;
+        let t = Instant::now();
+        let (model, pool) = (&body.model, &mut body.pool);
+        let Some(model) = model.as_ref() else {
+            return Ok(());
+        };
+        PhasePeaks::measure(&mut self.memory.condensation_mb, || {
+            pool.ensure(model, wanted)
+        })?;
+        self.solve_seconds += t.elapsed().as_secs_f64();
+        if self.retention == FactorRetention::Release {
+            body.model = None;
+            body.pool.condenser = None;
+        }
+        Ok(())
+    }
+}
+
+/// The candidates of a position computed by [`ContactModel::condense_for`], kept for
+/// its solve.
+struct PlannedCandidates {
+    phi: (f64, f64),
+    gaps: GapGeometry,
+    cutoff: f64,
+    points: Vec<ContactPoint>,
+    theta0: f64,
+}
+
+/// Both members as FE models (factored when first needed) with their flank geometry.
 pub struct ContactModel<'a> {
     pub geometry: ContactGeometry<'a>,
-    pub pinion: MemberModel,
-    pub face_gear: MemberModel,
-    /// Assembly and factorization time of both members (s).
-    pub factor_seconds: f64,
-    pinion_pool: CompliancePool,
-    face_gear_pool: CompliancePool,
-    /// Time spent in the condensation onto the flank nodes (compliance columns, s).
-    pub solve_seconds: f64,
+    pinion: Body<'a>,
+    face_gear: Body<'a>,
+    context: FactorContext,
+    planned: HashMap<usize, PlannedCandidates>,
     /// Time spent in the contact solves (influence matrices and active sets, s).
     pub contact_seconds: f64,
-    /// Peak resident memory of the factorization, condensation and contact phases.
-    pub memory: PhasePeaks,
 }
 
 impl<'a> ContactModel<'a> {
-    /// Assembles and factors both meshes (built with `deviation`) with `element`.
+    /// The contact model of both meshes (built with `deviation`) with `element`; the
+    /// members are assembled and factored when their compliance is first needed.
     pub fn new(
         drive: &FaceGearDrive,
         pinion: &'a MemberMesh,
@@ -253,58 +388,183 @@ impl<'a> ContactModel<'a> {
             drive.pair.material.youngs_modulus_mpa,
             drive.pair.material.poisson_ratio,
         )?;
-        let t = Instant::now();
-        let mut memory = PhasePeaks::default();
-        let (pinion_model, face_gear_model) = PhasePeaks::measure(&mut memory.factor_mb, || {
-            Ok::<_, StiffnessError>((
-                MemberModel::from_mesh(pinion, &material, element)?,
-                MemberModel::from_mesh(face_gear, &material, element)?,
-            ))
-        })?;
         Ok(Self {
             geometry,
-            pinion: pinion_model,
-            face_gear: face_gear_model,
-            factor_seconds: t.elapsed().as_secs_f64(),
-            pinion_pool: CompliancePool::default(),
-            face_gear_pool: CompliancePool::default(),
-            solve_seconds: 0.0,
+            pinion: Body::new(pinion),
+            face_gear: Body::new(face_gear),
+            context: FactorContext {
+                material,
+                element,
+                retention: FactorRetention::default(),
+                factor_seconds: 0.0,
+                solve_seconds: 0.0,
+                memory: PhasePeaks::default(),
+            },
+            planned: HashMap::new(),
             contact_seconds: 0.0,
-            memory,
         })
     }
 
     /// Chooses how the flank compliance is computed (before the first position; the
     /// columns already computed are dropped).
     pub fn set_compliance_method(&mut self, method: ComplianceMethod) {
-        for pool in [&mut self.pinion_pool, &mut self.face_gear_pool] {
-            *pool = CompliancePool {
+        for body in [&mut self.pinion, &mut self.face_gear] {
+            body.pool = CompliancePool {
                 method,
                 ..CompliancePool::default()
             };
         }
     }
 
+    /// Chooses whether the factors are kept after the condensation.
+    pub fn set_factor_retention(&mut self, retention: FactorRetention) {
+        self.context.retention = retention;
+    }
+
+    /// A member's FE model, assembled and factored again if it was released.
+    pub fn member_model(&mut self, member: Member) -> Result<&MemberModel, StiffnessError> {
+        let body = match member {
+            Member::Pinion => &mut self.pinion,
+            Member::FaceGear => &mut self.face_gear,
+        };
+        self.context.factored(body)
+    }
+
+    /// A member's FE model if it is held (always with [`FactorRetention::Keep`] once
+    /// factored).
+    pub fn held_model(&self, member: Member) -> Option<&MemberModel> {
+        match member {
+            Member::Pinion => self.pinion.model.as_ref(),
+            Member::FaceGear => self.face_gear.model.as_ref(),
+        }
+    }
+
+    /// Both FE models (pinion, face gear), factored if needed.
+    pub fn models(&mut self) -> Result<(&MemberModel, &MemberModel), StiffnessError> {
+        self.context.factored(&mut self.pinion)?;
+        self.context.factored(&mut self.face_gear)?;
+        match (&self.pinion.model, &self.face_gear.model) {
+            (Some(p), Some(g)) => Ok((p, g)),
+            _ => Err(StiffnessError::InvalidOption {
+                field: "member model",
+                reason: "the factorization left no model".into(),
+            }),
+        }
+    }
+
+    /// Assembly and factorization time of the members so far (s).
+    pub fn factor_seconds(&self) -> f64 {
+        self.context.factor_seconds
+    }
+
+    /// Time spent in the condensation onto the flank nodes (compliance columns, s).
+    pub fn solve_seconds(&self) -> f64 {
+        self.context.solve_seconds
+    }
+
+    /// Peak resident memory of the factorization, condensation and contact phases.
+    pub fn memory(&self) -> PhasePeaks {
+        self.context.memory
+    }
+
+    /// Factorizations done (pinion, face gear): 1 each unless a released member was
+    /// needed again.
+    pub fn factorizations(&self) -> (usize, usize) {
+        (self.pinion.factorizations, self.face_gear.factorizations)
+    }
+
+    /// Free equations of both members (once factored).
+    pub fn equations(&self) -> usize {
+        self.pinion.equations + self.face_gear.equations
+    }
+
     /// Flank nodes whose compliance is held (pinion, face gear).
     pub fn compliance_nodes(&self) -> (usize, usize) {
         (
-            self.pinion_pool.nodes.len(),
-            self.face_gear_pool.nodes.len(),
+            self.pinion.pool.nodes.len(),
+            self.face_gear.pool.nodes.len(),
         )
     }
 
     /// Values held by the condensation of both members ($W$ blocks and the two
     /// compliance matrices; 8 bytes each).
     pub fn condensed_values(&self) -> usize {
-        [&self.pinion_pool, &self.face_gear_pool]
+        [&self.pinion.pool, &self.face_gear.pool]
             .iter()
             .map(|p| p.c.len() + p.condenser.as_ref().map_or(0, |c| c.stored_values()))
             .sum()
     }
 
-    /// Stored entries of both Cholesky factors.
+    /// Stored entries of both Cholesky factors (once factored).
     pub fn nnz_l(&self) -> usize {
-        self.pinion.cholesky.nnz_l() + self.face_gear.cholesky.nnz_l()
+        self.pinion.nnz_l + self.face_gear.nnz_l
+    }
+
+    /// Condenses both members onto the flank nodes that the candidates of the positions
+    /// `angles` (pinion, face gear, rad) reach at the cut-off of `options`, one member
+    /// after the other (with [`FactorRetention::Release`] one factor in memory at a
+    /// time); the candidates are kept for the positions' solves.
+    pub fn condense_for(
+        &mut self,
+        placement: &MeshPlacement,
+        angles: &[(f64, f64)],
+        options: &ContactOptions,
+    ) -> Result<(), StiffnessError> {
+        options.check()?;
+        let (mut pinion_nodes, mut face_gear_nodes) = (Vec::new(), Vec::new());
+        for (k, &(phi1, phi2)) in angles.iter().enumerate() {
+            let (points, theta0) =
+                self.geometry
+                    .candidates(placement, phi1, phi2, options.gaps, options.cutoff, k)?;
+            pinion_nodes.extend(self.flank_nodes(&points, Member::Pinion));
+            face_gear_nodes.extend(self.flank_nodes(&points, Member::FaceGear));
+            let plan = PlannedCandidates {
+                phi: (phi1, phi2),
+                gaps: options.gaps,
+                cutoff: options.cutoff,
+                points,
+                theta0,
+            };
+            self.planned.insert(k, plan);
+        }
+        self.context.ensure(&mut self.pinion, pinion_nodes)?;
+        self.context.ensure(&mut self.face_gear, face_gear_nodes)
+    }
+
+    /// The nodes (with their inward normals) of `member` under `points`.
+    fn flank_nodes(&self, points: &[ContactPoint], member: Member) -> Vec<(usize, Vector3<f64>)> {
+        let flanks = match member {
+            Member::Pinion => &self.geometry.pinion_flanks,
+            Member::FaceGear => &self.geometry.face_gear_flanks,
+        };
+        points
+            .iter()
+            .flat_map(|p| match member {
+                Member::Pinion => p.pinion_nodes,
+                Member::FaceGear => p.face_gear_nodes,
+            })
+            .map(|n| (n, flanks.nodes[flanks.index[&n]].inward))
+            .collect()
+    }
+
+    /// The candidates of a position: the planned ones when they match.
+    fn candidates(
+        &mut self,
+        placement: &MeshPlacement,
+        (phi1, phi2): (f64, f64),
+        gaps: GapGeometry,
+        cutoff: f64,
+        position: usize,
+    ) -> Result<(Vec<ContactPoint>, f64), StiffnessError> {
+        if let Some(plan) = self.planned.remove(&position)
+            && plan.phi == (phi1, phi2)
+            && plan.gaps == gaps
+            && plan.cutoff == cutoff
+        {
+            return Ok((plan.points, plan.theta0));
+        }
+        self.geometry
+            .candidates(placement, phi1, phi2, gaps, cutoff, position)
     }
 
     /// The loaded contact with the pinion at `phi1` and the face gear at `phi2`
@@ -321,8 +581,7 @@ impl<'a> ContactModel<'a> {
         let mut cutoff = options.cutoff;
         for attempt in 0..5 {
             let (points, theta0) =
-                self.geometry
-                    .candidates(placement, phi1, phi2, options.gaps, cutoff, position)?;
+                self.candidates(placement, (phi1, phi2), options.gaps, cutoff, position)?;
             let solution = self.solve_points(&points, options)?;
             let h_max = points.iter().map(|p| p.lever).fold(0.0, f64::max);
             let approach = (solution.theta - theta0) * h_max;
@@ -349,31 +608,14 @@ impl<'a> ContactModel<'a> {
         points: &[ContactPoint],
         options: &ContactOptions,
     ) -> Result<ContactSolution, StiffnessError> {
+        let pinion_nodes = self.flank_nodes(points, Member::Pinion);
+        let face_gear_nodes = self.flank_nodes(points, Member::FaceGear);
+        self.context.ensure(&mut self.pinion, pinion_nodes)?;
+        self.context.ensure(&mut self.face_gear, face_gear_nodes)?;
         let t = Instant::now();
-        let pf = &self.geometry.pinion_flanks;
-        let gf = &self.geometry.face_gear_flanks;
-        let (pinion, face_gear) = (&self.pinion, &self.face_gear);
-        let (pinion_pool, face_gear_pool) = (&mut self.pinion_pool, &mut self.face_gear_pool);
-        PhasePeaks::measure(&mut self.memory.condensation_mb, || {
-            pinion_pool.ensure(
-                pinion,
-                points
-                    .iter()
-                    .flat_map(|p| p.pinion_nodes.map(|n| (n, pf.nodes[pf.index[&n]].inward))),
-            )?;
-            face_gear_pool.ensure(
-                face_gear,
-                points.iter().flat_map(|p| {
-                    p.face_gear_nodes
-                        .map(|n| (n, gf.nodes[gf.index[&n]].inward))
-                }),
-            )
-        })?;
-        self.solve_seconds += t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        let mut slot = self.memory.contact_mb;
+        let mut slot = self.context.memory.contact_mb;
         let solution = PhasePeaks::measure(&mut slot, || self.contact(points, options));
-        self.memory.contact_mb = slot;
+        self.context.memory.contact_mb = slot;
         self.contact_seconds += t.elapsed().as_secs_f64();
         solution
     }
@@ -389,10 +631,10 @@ impl<'a> ContactModel<'a> {
         for i in 0..m {
             for j in i..m {
                 let (pi, pj) = (&points[i], &points[j]);
-                let v = self.pinion_pool.between(
+                let v = self.pinion.pool.between(
                     (&pi.pinion_nodes, &pi.pinion_weights),
                     (&pj.pinion_nodes, &pj.pinion_weights),
-                ) + self.face_gear_pool.between(
+                ) + self.face_gear.pool.between(
                     (&pi.face_gear_nodes, &pi.face_gear_weights),
                     (&pj.face_gear_nodes, &pj.face_gear_weights),
                 );

@@ -32,5 +32,6 @@ pub use candidates::{ContactGeometry, ContactPoint, GapGeometry};
 pub use curve::{StiffnessCurve, StiffnessOptions, mesh_stiffness_curve};
 pub use error::StiffnessError;
 pub use loaded::{
-    ComplianceMethod, ContactModel, ContactOptions, LoadedPosition, LocalCompliance, PairLoad,
+    ComplianceMethod, ContactModel, ContactOptions, FactorRetention, LoadedPosition,
+    LocalCompliance, Member, PairLoad,
 };

@@ -50,7 +50,7 @@ fn upper_triplets(m: &MemberModel, offset: usize, out: &mut Vec<Triplet<usize, u
 /// Solves `loaded` (a solution of `model` at `placement`) again on the coupled model;
 /// needs the penalty law.
 pub fn penalty_cross_check(
-    model: &ContactModel<'_>,
+    model: &mut ContactModel<'_>,
     placement: &MeshPlacement,
     loaded: &LoadedPosition,
     local: LocalCompliance,
@@ -62,13 +62,14 @@ pub fn penalty_cross_check(
             reason: "the penalty cross-check needs the penalty law".into(),
         });
     };
-    let (np, ng) = (model.pinion.equations(), model.face_gear.equations());
+    let (pinion, face_gear) = model.models()?;
+    let (np, ng) = (pinion.equations(), face_gear.equations());
     let n = np + ng;
     let a1 = placement.pinion_rotation(loaded.phi1);
     let a2 = placement.face_gear_rotation(loaded.phi2).0;
     let mut trips = Vec::new();
-    upper_triplets(&model.pinion, 0, &mut trips);
-    upper_triplets(&model.face_gear, np, &mut trips);
+    upper_triplets(pinion, 0, &mut trips);
+    upper_triplets(face_gear, np, &mut trips);
     let mut rhs = vec![0.0; n];
     // b_i as (equation, value) pairs, for the loaded points.
     let mut springs = Vec::new();
@@ -80,14 +81,8 @@ pub fn penalty_cross_check(
         let d1: Vector3<f64> = a1.transpose() * p.normal;
         let d2: Vector3<f64> = -(a2.transpose() * p.normal);
         for (m, off, nodes, w, d) in [
-            (&model.pinion, 0, &p.pinion_nodes, &p.pinion_weights, d1),
-            (
-                &model.face_gear,
-                np,
-                &p.face_gear_nodes,
-                &p.face_gear_weights,
-                d2,
-            ),
+            (pinion, 0, &p.pinion_nodes, &p.pinion_weights, d1),
+            (face_gear, np, &p.face_gear_nodes, &p.face_gear_weights, d2),
         ] {
             for (node, wa) in nodes.iter().zip(w) {
                 for c in 0..3 {
