@@ -213,6 +213,47 @@ pub fn analyse_motion(
     pinion_rotation_hz: f64,
     o: &MotionOptions,
 ) -> Result<MotionAnalysis, DynamicsError> {
+    check_options(pinion_rotation_hz, o)?;
+    let z1 = mesh_periods_per_revolution(model, pinion_rotation_hz)?;
+    let fm = model.stiffness.omega / TAU;
+    let tm = 1.0 / fm;
+    let run = SectionRun::integrate(model, o, z1, tm)?;
+    let extent = (0..12).map(|i| run.hi[i] - run.lo[i]).fold(0.0, f64::max);
+    let eps = (o.relative * extent).max(1e-15);
+    let lle = run.log_sum / (run.recorded_periods as f64 * tm);
+    let t1 = z1 as f64 * tm;
+    let lle_tol = 20.0 / (o.revolutions as f64 * t1);
+    let section = run.section;
+    let period = section_period(&section, o.max_period, eps);
+    let half = section.len() / 2;
+    let recurrence_mm = [
+        recurrence(&section[..half], o.max_period),
+        recurrence(&section[half..], o.max_period),
+    ];
+    let motion = match period {
+        Some(n) => Motion::Period(n),
+        None if lle > lle_tol => Motion::Chaotic,
+        None if recurrence_mm[1] < 0.5 * recurrence_mm[0] => Motion::Unsettled,
+        None => Motion::QuasiPeriodic,
+    };
+    Ok(MotionAnalysis {
+        motion,
+        period,
+        poincare_points: distinct_points(&section, eps),
+        lle_per_s: lle,
+        lle_tolerance_per_s: lle_tol,
+        section,
+        point_tolerance_mm: eps,
+        extent_mm: extent,
+        recurrence_mm,
+        backlash_events: run.events,
+        section_period_s: t1,
+        mesh_periods_per_section: z1,
+    })
+}
+
+/// Refuses a non-positive `pinion_rotation_hz` and options out of range.
+fn check_options(pinion_rotation_hz: f64, o: &MotionOptions) -> Result<(), DynamicsError> {
     let bad = |field: &'static str, reason: String| DynamicsError::InvalidOption { field, reason };
     if !(pinion_rotation_hz.is_finite() && pinion_rotation_hz > 0.0) {
         return Err(bad(
@@ -241,101 +282,125 @@ pub fn analyse_motion(
             format!("must be in (0, 1), got {}", o.relative),
         ));
     }
+    Ok(())
+}
+
+/// The mesh periods in a pinion revolution, $f_m / f_1$, refused unless a whole
+/// number of at least 1 (to $10^{-9}$ relative).
+fn mesh_periods_per_revolution(
+    model: &FaceGearDynamics,
+    pinion_rotation_hz: f64,
+) -> Result<usize, DynamicsError> {
     let fm = model.stiffness.omega / TAU;
     let ratio = fm / pinion_rotation_hz;
     let z1 = ratio.round();
     if !(z1 >= 1.0 && (ratio - z1).abs() <= 1e-9 * ratio) {
-        return Err(bad(
-            "pinion_rotation_hz",
-            format!(
+        return Err(DynamicsError::InvalidOption {
+            field: "pinion_rotation_hz",
+            reason: format!(
                 "the mesh frequency {fm} Hz is not an integer multiple of {pinion_rotation_hz} \
                  Hz ({ratio} mesh periods a revolution): the forcing has no revolution period"
             ),
-        ));
+        });
     }
-    let z1 = z1 as usize;
-    let tm = 1.0 / fm;
-    let h = tm / o.steps_per_mesh as f64;
-    let c = Coordinates::new(model);
-    let mut y = model.static_state(model.stiffness.k0);
-    let (d_static, _) = model.deflection(0.0, &y);
-    let d0 = 1e-9 * d_static.abs().max(model.params.backlash_half).max(1e-6);
-    let mut w = State::zeros();
-    w[0] = 1.0;
-    let mut y2 = y + c.unscale(&(w * d0));
-    let total = (o.transient_revolutions + o.revolutions) * z1;
-    let first = o.transient_revolutions * z1;
-    let mut log_sum = 0.0;
-    let mut section = Vec::with_capacity(o.revolutions);
-    let (mut lo, mut hi) = ([f64::INFINITY; 12], [f64::NEG_INFINITY; 12]);
-    let mut events = Events(0);
-    for k in 0..total {
-        let (t0, t1) = (k as f64 * tm, (k + 1) as f64 * tm);
-        let recorded = k >= first;
-        let mut ev = Events(0);
-        y = rk4(model, t0, y, t1, h, &mut ev)?.y;
-        y2 = rk4(model, t0, y2, t1, h, &mut ())?.y;
-        let z = c.reduce(&y);
-        let sep = c.reduce(&y2) - z;
-        let d = sep.norm();
-        if !(d.is_finite() && d > 0.0) {
-            return Err(DynamicsError::Ode(crate::ode::OdeError::NonFinite {
-                t: t1,
-            }));
-        }
-        if recorded {
-            events.0 += ev.0;
-            log_sum += (d / d0).ln();
-            for i in 0..12 {
-                lo[i] = lo[i].min(z[i]);
-                hi[i] = hi[i].max(z[i]);
+    Ok(z1 as usize)
+}
+
+/// The recorded part of a section run: the reduced state once a revolution, its range
+/// per coordinate, the summed log growth of the separation, and the backlash events.
+struct SectionRun {
+    section: Vec<State>,
+    lo: [f64; 12],
+    hi: [f64; 12],
+    /// $\sum \ln(d / d_0)$ over the recorded mesh periods.
+    log_sum: f64,
+    recorded_periods: usize,
+    events: usize,
+}
+
+impl SectionRun {
+    /// RK4 over the transient and recorded revolutions (`z1` mesh periods of `tm` s
+    /// each), a neighbour at distance $d_0$ renormalized after every mesh period.
+    fn integrate(
+        model: &FaceGearDynamics,
+        o: &MotionOptions,
+        z1: usize,
+        tm: f64,
+    ) -> Result<Self, DynamicsError> {
+        let h = tm / o.steps_per_mesh as f64;
+        let c = Coordinates::new(model);
+        let mut y = model.static_state(model.stiffness.k0);
+        let (d_static, _) = model.deflection(0.0, &y);
+        let d0 = 1e-9 * d_static.abs().max(model.params.backlash_half).max(1e-6);
+        let mut w = State::zeros();
+        w[0] = 1.0;
+        let mut y2 = y + c.unscale(&(w * d0));
+        let total = (o.transient_revolutions + o.revolutions) * z1;
+        let first = o.transient_revolutions * z1;
+        let mut run = Self {
+            section: Vec::with_capacity(o.revolutions),
+            lo: [f64::INFINITY; 12],
+            hi: [f64::NEG_INFINITY; 12],
+            log_sum: 0.0,
+            recorded_periods: total - first,
+            events: 0,
+        };
+        for k in 0..total {
+            let (t0, t1) = (k as f64 * tm, (k + 1) as f64 * tm);
+            let mut ev = Events(0);
+            y = rk4(model, t0, y, t1, h, &mut ev)?.y;
+            y2 = rk4(model, t0, y2, t1, h, &mut ())?.y;
+            let z = c.reduce(&y);
+            let sep = c.reduce(&y2) - z;
+            let d = sep.norm();
+            if !(d.is_finite() && d > 0.0) {
+                return Err(DynamicsError::Ode(crate::ode::OdeError::NonFinite {
+                    t: t1,
+                }));
             }
-            if (k + 1 - first).is_multiple_of(z1) {
-                section.push(z);
+            if k >= first {
+                run.record(z, ev.0, (d / d0).ln(), (k + 1 - first).is_multiple_of(z1));
             }
+            y2 = y + c.unscale(&(sep * (d0 / d)));
         }
-        y2 = y + c.unscale(&(sep * (d0 / d)));
+        Ok(run)
     }
-    let extent = (0..12).map(|i| hi[i] - lo[i]).fold(0.0, f64::max);
-    let eps = (o.relative * extent).max(1e-15);
-    let lle = log_sum / ((total - first) as f64 * tm);
-    let t1 = z1 as f64 * tm;
-    let lle_tol = 20.0 / (o.revolutions as f64 * t1);
+
+    /// Adds a recorded mesh period ending at the reduced state `z`: its backlash
+    /// `events`, its log growth, the range, and `z` to the section at a revolution's
+    /// end.
+    fn record(&mut self, z: State, events: usize, log_growth: f64, revolution_end: bool) {
+        self.events += events;
+        self.log_sum += log_growth;
+        for i in 0..12 {
+            self.lo[i] = self.lo[i].min(z[i]);
+            self.hi[i] = self.hi[i].max(z[i]);
+        }
+        if revolution_end {
+            self.section.push(z);
+        }
+    }
+}
+
+/// The distinct section points: each point farther than `eps` (max norm) from every
+/// earlier distinct point counts.
+fn distinct_points(section: &[State], eps: f64) -> usize {
     let mut reps: Vec<State> = Vec::new();
-    for p in &section {
+    for p in section {
         if !reps.iter().any(|r| (r - p).amax() <= eps) {
             reps.push(*p);
         }
     }
-    let period = (1..=o.max_period.min(section.len() - 1)).find(|&n| {
+    reps.len()
+}
+
+/// The least period n (revolutions, at most `max_period` and below the section's
+/// length) after which every section point recurs within `eps`.
+fn section_period(section: &[State], max_period: usize, eps: f64) -> Option<usize> {
+    (1..=max_period.min(section.len() - 1)).find(|&n| {
         section
             .iter()
             .zip(&section[n..])
             .all(|(a, b)| (b - a).amax() <= eps)
-    });
-    let half = section.len() / 2;
-    let recurrence_mm = [
-        recurrence(&section[..half], o.max_period),
-        recurrence(&section[half..], o.max_period),
-    ];
-    let motion = match period {
-        Some(n) => Motion::Period(n),
-        None if lle > lle_tol => Motion::Chaotic,
-        None if recurrence_mm[1] < 0.5 * recurrence_mm[0] => Motion::Unsettled,
-        None => Motion::QuasiPeriodic,
-    };
-    Ok(MotionAnalysis {
-        motion,
-        period,
-        poincare_points: reps.len(),
-        lle_per_s: lle,
-        lle_tolerance_per_s: lle_tol,
-        section,
-        point_tolerance_mm: eps,
-        extent_mm: extent,
-        recurrence_mm,
-        backlash_events: events.0,
-        section_period_s: t1,
-        mesh_periods_per_section: z1,
     })
 }
