@@ -522,7 +522,9 @@ impl SpurContactModel {
     }
 
     /// Candidate points, rigid gaps and the compliance matrix at the driving rotation
-    /// `psi` (mesh-cycle fraction `t`).
+    /// `psi` (mesh-cycle fraction `t`): each gear-1 flank crossing the line of action
+    /// within the contact path is paired with the opposite gear-2 flank, and its
+    /// candidates placed along the face row at the contact.
     pub(crate) fn setup_at(
         &mut self,
         t: f64,
@@ -530,7 +532,6 @@ impl SpurContactModel {
         position: usize,
     ) -> Result<PositionSetup, StiffnessError> {
         let tol = 1e-9 * self.gearing.base_pitch;
-        let rb2 = self.gears[1].involute.base_radius;
         let rho2 = PI - self.ratio * self.sigma * psi;
         let gauss = gauss_legendre(self.options.points_per_face);
         let crossings = self.crossings1(psi)?;
@@ -545,105 +546,18 @@ impl SpurContactModel {
             if s1 < self.gearing.s_start - tol || s1 > self.gearing.s_end + tol {
                 continue;
             }
-            // The gear-2 flank crossing nearest to s1.
-            let g2 = &self.gears[1];
-            let tau2 = self.tau + PI;
-            let (flank2, s2, theta2) = g2
-                .faces
-                .keys()
-                .map(|&k| {
-                    let th = g2.crossing(rho2, tau2, k, (self.gearing.line_length - s1) / rb2);
-                    (k, self.gearing.line_length - rb2 * th, th)
-                })
-                .min_by(|a, b| (a.1 - s1).abs().total_cmp(&(b.1 - s1).abs()))
-                .ok_or(StiffnessError::NoCandidates { position })?;
-            let x2 = rot(
-                rho2 + f64::from(flank2) * g2.pitch,
-                g2.involute.eval(theta2).p,
-            ) + Vector2::new(0.0, -self.gearing.centre_distance);
-            if (x2 - (self.t2 - self.u * (rb2 * theta2))).norm() > 1e-8 * rb2
-                || (s2 - s1).abs() > 0.25 * self.gearing.base_pitch
-            {
-                return Err(StiffnessError::InvalidOption {
-                    field: "teeth",
-                    reason: format!(
-                        "position {position}: gear 1 flank {flank1} at s = {s1:.4} mm has no \
-                         meshed gear 2 flank opposite; mesh more teeth"
-                    ),
-                });
-            }
-            let pair = pairs.len();
-            pairs.push(PairSetup {
+            let (flank2, s2, theta2) = self.opposite_flank2(rho2, flank1, s1, position)?;
+            let setup = PairSetup {
                 flank1,
                 flank2,
                 offset: ((s_ref - s1) / self.gearing.base_pitch).round() as i64,
                 s: s1,
                 theta1,
                 theta2,
-            });
-            let faces = &self.gears[0].faces[&flank1];
-            let t_range = |c: &[Vector2<f64>; 4]| {
-                c.iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
-                        (a.min(q.y), b.max(q.y))
-                    })
             };
-            let t_top = faces
-                .iter()
-                .map(|f| t_range(&f.1).1)
-                .fold(f64::NEG_INFINITY, f64::max);
-            // The face row holding theta1, half-open so that a row boundary counts once
-            // (the tip row closed).
-            let in_row = |c: &[Vector2<f64>; 4]| {
-                let (t0, t1) = t_range(c);
-                t0 <= theta1 && (theta1 < t1 || (t1 == t_top && theta1 <= t1 + 1e-9))
-            };
-            let before = cands.len();
-            for (nodes, corners) in faces.iter().filter(|f| in_row(&f.1)) {
-                let (z0, z1) = corners
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| {
-                        (a.min(c.x), b.max(c.x))
-                    });
-                for &(xi, w) in &gauss {
-                    let z = z0 + 0.5 * (1.0 + xi) * (z1 - z0);
-                    let at = Vector2::new(z, theta1.min(t_top));
-                    let w1 = rectangle_weights(corners, at).ok_or_else(|| {
-                        StiffnessError::InvalidOption {
-                            field: "mesh",
-                            reason: format!(
-                                "gear 1 flank {flank1}: a flank face is not a (z, theta) rectangle"
-                            ),
-                        }
-                    })?;
-                    let (n2, w2) = g2.face_at(flank2, z, theta2).ok_or_else(|| {
-                        StiffnessError::InvalidOption {
-                            field: "mesh",
-                            reason: format!(
-                                "position {position}: no gear 2 flank face at z = {z:.3}, \
-                                 theta = {theta2:.5}"
-                            ),
-                        }
-                    })?;
-                    cands.push(Candidate {
-                        pair,
-                        nodes: [*nodes, n2],
-                        weights: [w1, w2],
-                        gap: s2 - s1,
-                        width: 0.5 * w * (z1 - z0),
-                        z,
-                    });
-                }
-            }
-            if cands.len() == before {
-                return Err(StiffnessError::InvalidOption {
-                    field: "mesh",
-                    reason: format!(
-                        "position {position}: gear 1 flank {flank1}'s meshed involute does not \
-                         reach theta = {theta1:.5}"
-                    ),
-                });
-            }
+            let row = self.row_candidates(pairs.len(), &setup, s2 - s1, &gauss, position)?;
+            pairs.push(setup);
+            cands.extend(row);
         }
         if cands.is_empty() {
             return Err(StiffnessError::NoCandidates { position });
@@ -656,6 +570,125 @@ impl SpurContactModel {
             cands,
             compliance,
         })
+    }
+
+    /// The gear-2 flank crossing nearest to gear 1's flank `flank1` at `s1` on the
+    /// line of action, gear 2 turned to `rho2`: `(flank, s, theta)`, checked to lie on
+    /// the line of action within a quarter base pitch of `s1`.
+    fn opposite_flank2(
+        &self,
+        rho2: f64,
+        flank1: i32,
+        s1: f64,
+        position: usize,
+    ) -> Result<(i32, f64, f64), StiffnessError> {
+        let rb2 = self.gears[1].involute.base_radius;
+        let g2 = &self.gears[1];
+        let tau2 = self.tau + PI;
+        let (flank2, s2, theta2) = g2
+            .faces
+            .keys()
+            .map(|&k| {
+                let th = g2.crossing(rho2, tau2, k, (self.gearing.line_length - s1) / rb2);
+                (k, self.gearing.line_length - rb2 * th, th)
+            })
+            .min_by(|a, b| (a.1 - s1).abs().total_cmp(&(b.1 - s1).abs()))
+            .ok_or(StiffnessError::NoCandidates { position })?;
+        let x2 = rot(
+            rho2 + f64::from(flank2) * g2.pitch,
+            g2.involute.eval(theta2).p,
+        ) + Vector2::new(0.0, -self.gearing.centre_distance);
+        if (x2 - (self.t2 - self.u * (rb2 * theta2))).norm() > 1e-8 * rb2
+            || (s2 - s1).abs() > 0.25 * self.gearing.base_pitch
+        {
+            return Err(StiffnessError::InvalidOption {
+                field: "teeth",
+                reason: format!(
+                    "position {position}: gear 1 flank {flank1} at s = {s1:.4} mm has no \
+                     meshed gear 2 flank opposite; mesh more teeth"
+                ),
+            });
+        }
+        Ok((flank2, s2, theta2))
+    }
+
+    /// The candidates of pair `pair` (`p`, rigid gap `gap`): Gauss points `gauss`
+    /// across each gear-1 face of the row holding the contact roll angle, with their
+    /// bilinear weights on both gears' faces.
+    fn row_candidates(
+        &self,
+        pair: usize,
+        p: &PairSetup,
+        gap: f64,
+        gauss: &[(f64, f64)],
+        position: usize,
+    ) -> Result<Vec<Candidate>, StiffnessError> {
+        let (flank1, flank2, theta1, theta2) = (p.flank1, p.flank2, p.theta1, p.theta2);
+        let g2 = &self.gears[1];
+        let faces = &self.gears[0].faces[&flank1];
+        let t_range = |c: &[Vector2<f64>; 4]| {
+            c.iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
+                    (a.min(q.y), b.max(q.y))
+                })
+        };
+        let t_top = faces
+            .iter()
+            .map(|f| t_range(&f.1).1)
+            .fold(f64::NEG_INFINITY, f64::max);
+        // The face row holding theta1, half-open so that a row boundary counts once
+        // (the tip row closed).
+        let in_row = |c: &[Vector2<f64>; 4]| {
+            let (t0, t1) = t_range(c);
+            t0 <= theta1 && (theta1 < t1 || (t1 == t_top && theta1 <= t1 + 1e-9))
+        };
+        let mut cands = Vec::new();
+        for (nodes, corners) in faces.iter().filter(|f| in_row(&f.1)) {
+            let (z0, z1) = corners
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| {
+                    (a.min(c.x), b.max(c.x))
+                });
+            for &(xi, w) in gauss {
+                let z = z0 + 0.5 * (1.0 + xi) * (z1 - z0);
+                let at = Vector2::new(z, theta1.min(t_top));
+                let w1 = rectangle_weights(corners, at).ok_or_else(|| {
+                    StiffnessError::InvalidOption {
+                        field: "mesh",
+                        reason: format!(
+                            "gear 1 flank {flank1}: a flank face is not a (z, theta) rectangle"
+                        ),
+                    }
+                })?;
+                let (n2, w2) =
+                    g2.face_at(flank2, z, theta2)
+                        .ok_or_else(|| StiffnessError::InvalidOption {
+                            field: "mesh",
+                            reason: format!(
+                                "position {position}: no gear 2 flank face at z = {z:.3}, \
+                             theta = {theta2:.5}"
+                            ),
+                        })?;
+                cands.push(Candidate {
+                    pair,
+                    nodes: [*nodes, n2],
+                    weights: [w1, w2],
+                    gap,
+                    width: 0.5 * w * (z1 - z0),
+                    z,
+                });
+            }
+        }
+        if cands.is_empty() {
+            return Err(StiffnessError::InvalidOption {
+                field: "mesh",
+                reason: format!(
+                    "position {position}: gear 1 flank {flank1}'s meshed involute does not \
+                     reach theta = {theta1:.5}"
+                ),
+            });
+        }
+        Ok(cands)
     }
 
     /// The contact of `setup` with `extra[i]` (mm) added to candidate `i`'s rigid gap
