@@ -149,11 +149,24 @@ impl WearReport {
             .collect()
     }
 
-    /// The summary keys.
+    /// The summary keys: wear depths, the worn flanks' TCA, the options, the loaded
+    /// contact (worn and new), the geometry update and the torque sweep.
     pub fn summary(&self) -> Result<Summary, AnalysisError> {
-        let r = &self.result;
-        let snaps = &r.snapshots;
         let mut s = Summary::new();
+        self.depth_keys(&mut s)?;
+        self.worn_tca_keys(&mut s)?;
+        self.option_keys(&mut s)?;
+        self.worn_loaded_keys(&mut s)?;
+        self.new_loaded_keys(&mut s)?;
+        self.geometry_update_keys(&mut s)?;
+        self.torque_sweep_keys(&mut s)?;
+        Ok(s)
+    }
+
+    /// Per snapshot: cycles, the largest wear depths and those at the pitch point
+    /// (um), and the stages run.
+    fn depth_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
+        let snaps = &self.result.snapshots;
         let pitch = self.pitch_position();
         let lists: Vec<(&str, Vec<f64>)> = vec![
             ("cycles", snaps.iter().map(|x| x.cycles).collect()),
@@ -191,6 +204,13 @@ impl WearReport {
         for (k, v) in lists {
             s.set_f64_list(k, &v)?;
         }
+        Ok(())
+    }
+
+    /// The largest |TE| (arcsec) of the worn flanks whose TCA ran, their cycles, and
+    /// each snapshot's tangency TCA status (`ok` or the error).
+    fn worn_tca_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
+        let snaps = &self.result.snapshots;
         let te: Vec<f64> = snaps
             .iter()
             .filter_map(|x| x.transmission_error.as_ref().ok())
@@ -217,6 +237,14 @@ impl WearReport {
                     .collect(),
             ),
         );
+        Ok(())
+    }
+
+    /// The wear options: stages, geometry update, grid, stage threshold, wear
+    /// coefficient, contact model (and the stages at each snapshot).
+    fn option_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
+        let r = &self.result;
+        let snaps = &r.snapshots;
         s.set_u64("stages", r.stages as u64)
             .set_bool("geometry_update", r.options.update_geometry)
             .set_u64(
@@ -236,6 +264,13 @@ impl WearReport {
             "stages_at_cycles",
             &snaps.iter().map(|x| x.stages as f64).collect::<Vec<_>>(),
         )?;
+        Ok(())
+    }
+
+    /// The loaded contact of the worn flanks (TE, pressure, area, mesh stiffness),
+    /// when every snapshot has one.
+    fn worn_loaded_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
+        let snaps = &self.result.snapshots;
         let reports: Vec<_> = snaps.iter().filter_map(|x| x.report.as_ref()).collect();
         if reports.len() == snaps.len() && !reports.is_empty() {
             let list = |f: &dyn Fn(&crate::wear::ContactReport) -> f64| -> Vec<f64> {
@@ -256,6 +291,12 @@ impl WearReport {
                 &list(&|r| r.mesh_stiffness_amplitude),
             )?;
         }
+        Ok(())
+    }
+
+    /// The loaded contact of the new flanks, when the wear life ran on it.
+    fn new_loaded_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
+        let r = &self.result;
         if let Some(n) = &r.new_report {
             s.set_f64(
                 "new_loaded_te_peak_to_peak_arcsec",
@@ -266,6 +307,12 @@ impl WearReport {
             s.set_f64("new_loaded_km_mean_n_per_m", n.mean_mesh_stiffness * 1e3)?;
             s.set_f64("new_loaded_km_amplitude_rel", n.mesh_stiffness_amplitude)?;
         }
+        Ok(())
+    }
+
+    /// Where the geometry update stopped and why, or whether it completed.
+    fn geometry_update_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
+        let r = &self.result;
         match &r.update_stopped {
             Some((cycles, e)) => {
                 s.set_f64("geometry_update_stopped_at_cycles", *cycles)?;
@@ -275,6 +322,11 @@ impl WearReport {
                 s.set_bool("geometry_update_completed", r.options.update_geometry);
             }
         }
+        Ok(())
+    }
+
+    /// The torque sweep (N m) and its largest wear depths (um), when it ran.
+    fn torque_sweep_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
         if !self.sweep.is_empty() {
             s.set_f64_list(
                 "torque_sweep_nm",
@@ -289,7 +341,7 @@ impl WearReport {
                 &self.sweep.iter().map(|x| x.2 * UM).collect::<Vec<_>>(),
             )?;
         }
-        Ok(s)
+        Ok(())
     }
 
     fn path_table(&self) -> CsvTable {
