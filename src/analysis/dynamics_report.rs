@@ -225,11 +225,28 @@ impl DynamicsReport {
         })
     }
 
-    /// The summary keys.
+    /// The summary keys: the drive's frequencies and mesh model, then the keys of the
+    /// wear states and of the torque sweep (prefixed `torque_sweep_`), each set when
+    /// it ran.
     pub fn summary(&self) -> Result<Summary, AnalysisError> {
+        let mut s = Summary::new();
+        self.model_keys(&mut s)?;
+        for (prefix, set) in [("", &self.states), ("torque_sweep_", &self.sweep)] {
+            if set.is_empty() {
+                continue;
+            }
+            response_lists(&mut s, prefix, set)?;
+            motion_labels(&mut s, prefix, set);
+            response_counts(&mut s, prefix, set);
+        }
+        Ok(s)
+    }
+
+    /// The mesh and rotation frequencies (Hz), the mean mesh stiffness and the
+    /// equivalent mass (kg).
+    fn model_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
         let f = frequencies(&self.drive);
         let (fm, f1, f2) = (f.mesh_hz, f.pinion_hz, f.face_gear_hz);
-        let mut s = Summary::new();
         for (k, v) in [
             ("mesh_frequency_hz", fm),
             ("pinion_rotation_hz", f1),
@@ -239,126 +256,7 @@ impl DynamicsReport {
         ] {
             s.set_f64(k, v)?;
         }
-        for (prefix, set) in [("", &self.states), ("torque_sweep_", &self.sweep)] {
-            if set.is_empty() {
-                continue;
-            }
-            let lists: Vec<(&str, Vec<f64>)> = vec![
-                ("wear_state_cycles", set.iter().map(|a| a.cycles).collect()),
-                (
-                    "state_torque_nm",
-                    set.iter().map(|a| a.torque * 1e-3).collect(),
-                ),
-                (
-                    "rms_mesh_force_n",
-                    set.iter().map(|a| a.force.rms).collect(),
-                ),
-                ("rms_accel_m_s2", set.iter().map(|a| a.accel.rms).collect()),
-                ("kurtosis", set.iter().map(|a| a.accel.kurtosis).collect()),
-                (
-                    "crest_factor",
-                    set.iter().map(|a| a.accel.crest_factor).collect(),
-                ),
-                (
-                    "shape_factor",
-                    set.iter().map(|a| a.accel.shape_factor).collect(),
-                ),
-                (
-                    "impulse_factor",
-                    set.iter().map(|a| a.accel.impulse_factor).collect(),
-                ),
-                (
-                    "dynamic_factor",
-                    set.iter().map(|a| a.response.dynamic_factor).collect(),
-                ),
-                (
-                    "contact_loss_fraction",
-                    set.iter()
-                        .map(|a| a.response.contact_loss_fraction)
-                        .collect(),
-                ),
-                (
-                    "mesh_order_3_amplitude_m_s2",
-                    set.iter().map(|a| a.order3).collect(),
-                ),
-                (
-                    "static_mesh_force_n",
-                    set.iter().map(|a| a.response.static_force).collect(),
-                ),
-                (
-                    "lle_per_s",
-                    set.iter().map(|a| a.motion.lle_per_s).collect(),
-                ),
-                (
-                    "lle_tolerance_per_s",
-                    set.iter().map(|a| a.motion.lle_tolerance_per_s).collect(),
-                ),
-                (
-                    "poincare_recurrence_first_half_mm",
-                    set.iter().map(|a| a.motion.recurrence_mm[0]).collect(),
-                ),
-                (
-                    "poincare_recurrence_second_half_mm",
-                    set.iter().map(|a| a.motion.recurrence_mm[1]).collect(),
-                ),
-                (
-                    "poincare_tolerance_mm",
-                    set.iter().map(|a| a.motion.point_tolerance_mm).collect(),
-                ),
-            ];
-            for (k, v) in lists {
-                s.set_f64_list(format!("{prefix}{k}"), &v)?;
-            }
-            s.set_value(
-                format!("{prefix}steady_state_periodic"),
-                serde_json::Value::Array(set.iter().map(|a| a.response.periodic.into()).collect()),
-            );
-            s.set_value(
-                format!("{prefix}periodicity_residual"),
-                serde_json::Value::Array(
-                    set.iter()
-                        .map(|a| {
-                            serde_json::Number::from_f64(a.response.periodicity_residual)
-                                .map_or(serde_json::Value::Null, serde_json::Value::Number)
-                        })
-                        .collect(),
-                ),
-            );
-            s.set_value(
-                format!("{prefix}motion_class"),
-                serde_json::Value::Array(
-                    set.iter()
-                        .map(|a| a.motion.motion.to_string().into())
-                        .collect(),
-                ),
-            );
-            for (k, v) in [
-                (
-                    "poincare_points",
-                    set.iter()
-                        .map(|a| a.motion.poincare_points)
-                        .collect::<Vec<_>>(),
-                ),
-                (
-                    "poincare_revolutions",
-                    set.iter().map(|a| a.motion.section.len()).collect(),
-                ),
-                (
-                    "backlash_events",
-                    set.iter().map(|a| a.response.events).collect(),
-                ),
-                (
-                    "section_backlash_events",
-                    set.iter().map(|a| a.motion.backlash_events).collect(),
-                ),
-            ] {
-                s.set_value(
-                    format!("{prefix}{k}"),
-                    serde_json::Value::Array(v.into_iter().map(|n| (n as u64).into()).collect()),
-                );
-            }
-        }
-        Ok(s)
+        Ok(())
     }
 
     /// Writes every file into `out` (which must exist).
@@ -527,5 +425,140 @@ impl DynamicsReport {
         )?;
         summary.write(&out.join("summary.json"))?;
         Ok(())
+    }
+}
+
+/// The per-state indicator lists of `set` (one value per state, in order): wear
+/// state and torque, force and acceleration indicators, dynamic factor, contact
+/// loss, mesh order 3, static force, Lyapunov exponent and Poincare recurrence.
+fn response_lists(
+    s: &mut Summary,
+    prefix: &str,
+    set: &[AnalysedResponse],
+) -> Result<(), AnalysisError> {
+    let lists: Vec<(&str, Vec<f64>)> = vec![
+        ("wear_state_cycles", set.iter().map(|a| a.cycles).collect()),
+        (
+            "state_torque_nm",
+            set.iter().map(|a| a.torque * 1e-3).collect(),
+        ),
+        (
+            "rms_mesh_force_n",
+            set.iter().map(|a| a.force.rms).collect(),
+        ),
+        ("rms_accel_m_s2", set.iter().map(|a| a.accel.rms).collect()),
+        ("kurtosis", set.iter().map(|a| a.accel.kurtosis).collect()),
+        (
+            "crest_factor",
+            set.iter().map(|a| a.accel.crest_factor).collect(),
+        ),
+        (
+            "shape_factor",
+            set.iter().map(|a| a.accel.shape_factor).collect(),
+        ),
+        (
+            "impulse_factor",
+            set.iter().map(|a| a.accel.impulse_factor).collect(),
+        ),
+        (
+            "dynamic_factor",
+            set.iter().map(|a| a.response.dynamic_factor).collect(),
+        ),
+        (
+            "contact_loss_fraction",
+            set.iter()
+                .map(|a| a.response.contact_loss_fraction)
+                .collect(),
+        ),
+        (
+            "mesh_order_3_amplitude_m_s2",
+            set.iter().map(|a| a.order3).collect(),
+        ),
+        (
+            "static_mesh_force_n",
+            set.iter().map(|a| a.response.static_force).collect(),
+        ),
+        (
+            "lle_per_s",
+            set.iter().map(|a| a.motion.lle_per_s).collect(),
+        ),
+        (
+            "lle_tolerance_per_s",
+            set.iter().map(|a| a.motion.lle_tolerance_per_s).collect(),
+        ),
+        (
+            "poincare_recurrence_first_half_mm",
+            set.iter().map(|a| a.motion.recurrence_mm[0]).collect(),
+        ),
+        (
+            "poincare_recurrence_second_half_mm",
+            set.iter().map(|a| a.motion.recurrence_mm[1]).collect(),
+        ),
+        (
+            "poincare_tolerance_mm",
+            set.iter().map(|a| a.motion.point_tolerance_mm).collect(),
+        ),
+    ];
+    for (k, v) in lists {
+        s.set_f64_list(format!("{prefix}{k}"), &v)?;
+    }
+    Ok(())
+}
+
+/// The per-state steady-state periodicity (flag and residual, `null` when not
+/// finite) and motion class of `set`.
+fn motion_labels(s: &mut Summary, prefix: &str, set: &[AnalysedResponse]) {
+    s.set_value(
+        format!("{prefix}steady_state_periodic"),
+        serde_json::Value::Array(set.iter().map(|a| a.response.periodic.into()).collect()),
+    );
+    s.set_value(
+        format!("{prefix}periodicity_residual"),
+        serde_json::Value::Array(
+            set.iter()
+                .map(|a| {
+                    serde_json::Number::from_f64(a.response.periodicity_residual)
+                        .map_or(serde_json::Value::Null, serde_json::Value::Number)
+                })
+                .collect(),
+        ),
+    );
+    s.set_value(
+        format!("{prefix}motion_class"),
+        serde_json::Value::Array(
+            set.iter()
+                .map(|a| a.motion.motion.to_string().into())
+                .collect(),
+        ),
+    );
+}
+
+/// The per-state counts of `set`: distinct Poincare points, section revolutions and
+/// backlash events (of the response and of the section run).
+fn response_counts(s: &mut Summary, prefix: &str, set: &[AnalysedResponse]) {
+    for (k, v) in [
+        (
+            "poincare_points",
+            set.iter()
+                .map(|a| a.motion.poincare_points)
+                .collect::<Vec<_>>(),
+        ),
+        (
+            "poincare_revolutions",
+            set.iter().map(|a| a.motion.section.len()).collect(),
+        ),
+        (
+            "backlash_events",
+            set.iter().map(|a| a.response.events).collect(),
+        ),
+        (
+            "section_backlash_events",
+            set.iter().map(|a| a.motion.backlash_events).collect(),
+        ),
+    ] {
+        s.set_value(
+            format!("{prefix}{k}"),
+            serde_json::Value::Array(v.into_iter().map(|n| (n as u64).into()).collect()),
+        );
     }
 }
