@@ -21,8 +21,8 @@ use crate::io::csv_table::{CsvCell, CsvTable};
 use crate::io::plot::{Series, plot_lines_png};
 use crate::io::summary::Summary;
 use crate::signal::{
-    Detrend, Indicators, Window, amplitude_spectrum, envelope_spectrum, order_amplitude,
-    real_cepstrum,
+    Cepstrum, Detrend, Indicators, Spectrum, Window, amplitude_spectrum, envelope_spectrum,
+    order_amplitude, real_cepstrum,
 };
 use crate::tca::{TcaOptions, run_tca};
 use crate::wear::{WearOptions, WearResult};
@@ -259,63 +259,159 @@ impl DynamicsReport {
         Ok(())
     }
 
-    /// Writes every file into `out` (which must exist).
+    /// Writes every file into `out` (which must exist): the time series, the Poincare
+    /// sections, the acceleration spectra, the plots and the summary.
     pub fn write(&self, out: &Path) -> Result<(), AnalysisError> {
         let summary = self.summary()?;
         let fm = frequencies(&self.drive).mesh_hz;
         let all: Vec<&AnalysedResponse> = self.states.iter().chain(&self.sweep).collect();
-        // Time series.
-        let mut header = vec!["t_s".to_string()];
-        for a in &all {
-            header.push(format!("mesh_force_n_{}", a.label.replace(' ', "_")));
-            header.push(format!("accel_m_s2_{}", a.label.replace(' ', "_")));
-        }
-        let mut time = CsvTable::new(header);
-        let n = all.iter().map(|a| a.response.t.len()).min().unwrap_or(0);
         let t0 = all.first().map_or(0.0, |a| a.response.t[0]);
-        for i in 0..n {
-            let mut row = vec![all[0].response.t[i] - t0];
-            for a in &all {
-                row.push(a.response.mesh_force[i]);
-                row.push(a.response.accel[i]);
-            }
-            time.push_nums(&row);
+        write_time_series(out, &all, t0)?;
+        write_poincare(out, &all)?;
+        let spectra = AccelSpectra::of(&all)?;
+        write_spectrum(out, &all, &spectra.spectra)?;
+        let name = &self.drive.pair.name;
+        let period = 1.0 / fm;
+        plot_accel_time(out, name, &all, t0, period)?;
+        spectra.plot(out, name, &all, fm, period)?;
+        summary.write(&out.join("summary.json"))?;
+        Ok(())
+    }
+}
+
+/// The label of `a` as a column or state name (spaces as underscores).
+fn column_label(a: &AnalysedResponse) -> String {
+    a.label.replace(' ', "_")
+}
+
+/// `dynamics_time.csv`: time from `t0` and the mesh force and acceleration of every
+/// response, over the shortest record.
+fn write_time_series(out: &Path, all: &[&AnalysedResponse], t0: f64) -> Result<(), AnalysisError> {
+    let mut header = vec!["t_s".to_string()];
+    for a in all {
+        header.push(format!("mesh_force_n_{}", column_label(a)));
+        header.push(format!("accel_m_s2_{}", column_label(a)));
+    }
+    let mut time = CsvTable::new(header);
+    let n = all.iter().map(|a| a.response.t.len()).min().unwrap_or(0);
+    for i in 0..n {
+        let mut row = vec![all[0].response.t[i] - t0];
+        for a in all {
+            row.push(a.response.mesh_force[i]);
+            row.push(a.response.accel[i]);
         }
-        time.write(&out.join("dynamics_time.csv"))?;
-        // Poincare sections, one row a revolution of each state.
-        const COORDS: [&str; 12] = [
-            "x_p_mm",
-            "y_p_mm",
-            "rp_theta_p_mm",
-            "x_g_mm",
-            "z_g_mm",
-            "rg_theta_g_mm",
-            "v_x_p_mm",
-            "v_y_p_mm",
-            "v_rp_theta_p_mm",
-            "v_x_g_mm",
-            "v_z_g_mm",
-            "v_rg_theta_g_mm",
-        ];
-        let mut header = vec!["state".to_string(), "revolution".to_string()];
-        header.extend(COORDS.iter().map(|c| c.to_string()));
-        let mut section = CsvTable::new(header);
-        for a in &all {
-            for (n, p) in a.motion.section.iter().enumerate() {
-                let mut row = vec![
-                    CsvCell::Text(a.label.replace(' ', "_")),
-                    CsvCell::Num((n + 1) as f64),
-                ];
-                row.extend(p.iter().map(|v| CsvCell::Num(*v)));
-                section.push_row(row);
-            }
+        time.push_nums(&row);
+    }
+    time.write(&out.join("dynamics_time.csv"))?;
+    Ok(())
+}
+
+/// `dynamics_poincare.csv`: the Poincare sections, one row a revolution of each
+/// state.
+fn write_poincare(out: &Path, all: &[&AnalysedResponse]) -> Result<(), AnalysisError> {
+    const COORDS: [&str; 12] = [
+        "x_p_mm",
+        "y_p_mm",
+        "rp_theta_p_mm",
+        "x_g_mm",
+        "z_g_mm",
+        "rg_theta_g_mm",
+        "v_x_p_mm",
+        "v_y_p_mm",
+        "v_rp_theta_p_mm",
+        "v_x_g_mm",
+        "v_z_g_mm",
+        "v_rg_theta_g_mm",
+    ];
+    let mut header = vec!["state".to_string(), "revolution".to_string()];
+    header.extend(COORDS.iter().map(|c| c.to_string()));
+    let mut section = CsvTable::new(header);
+    for a in all {
+        for (n, p) in a.motion.section.iter().enumerate() {
+            let mut row = vec![CsvCell::Text(column_label(a)), CsvCell::Num((n + 1) as f64)];
+            row.extend(p.iter().map(|v| CsvCell::Num(*v)));
+            section.push_row(row);
         }
-        section.write(&out.join("dynamics_poincare.csv"))?;
-        // Spectra, envelope spectra and cepstra of the acceleration.
+    }
+    section.write(&out.join("dynamics_poincare.csv"))?;
+    Ok(())
+}
+
+/// `dynamics_spectrum.csv`: the acceleration amplitude spectrum of every response,
+/// over the fewest bins.
+fn write_spectrum(
+    out: &Path,
+    all: &[&AnalysedResponse],
+    spectra: &[Spectrum],
+) -> Result<(), AnalysisError> {
+    let mut header = vec!["frequency_hz".to_string()];
+    header.extend(
+        all.iter()
+            .map(|a| format!("accel_amplitude_m_s2_{}", column_label(a))),
+    );
+    let mut table = CsvTable::new(header);
+    let bins = spectra
+        .iter()
+        .map(|s| s.frequencies.len())
+        .min()
+        .unwrap_or(0);
+    for k in 0..bins {
+        let mut row = vec![spectra[0].frequencies[k]];
+        row.extend(spectra.iter().map(|s| s.amplitudes[k]));
+        table.push_nums(&row);
+    }
+    table.write(&out.join("dynamics_spectrum.csv"))?;
+    Ok(())
+}
+
+/// `dynamics_accel_time.png`: the pinion acceleration of every response over its
+/// first four mesh periods (`period`, s) from `t0`.
+fn plot_accel_time(
+    out: &Path,
+    name: &str,
+    all: &[&AnalysedResponse],
+    t0: f64,
+    period: f64,
+) -> Result<(), AnalysisError> {
+    let series_time: Vec<Series> = all
+        .iter()
+        .map(|a| {
+            let r = &a.response;
+            let pts =
+                r.t.iter()
+                    .zip(&r.accel)
+                    .take_while(|(t, _)| **t - t0 <= 4.0 * period)
+                    .map(|(t, x)| ((t - t0) * 1e3, *x))
+                    .collect();
+            Series::new(a.label.clone(), pts)
+        })
+        .collect();
+    plot_lines_png(
+        &out.join("dynamics_accel_time.png"),
+        &format!("{name}: pinion acceleration x_p"),
+        "time (ms)",
+        "acceleration (m/s^2)",
+        &series_time,
+        false,
+    )?;
+    Ok(())
+}
+
+/// The amplitude spectrum, envelope spectrum and real cepstrum of the acceleration
+/// of each response, in the responses' order.
+struct AccelSpectra {
+    spectra: Vec<Spectrum>,
+    envelopes: Vec<Spectrum>,
+    cepstra: Vec<Cepstrum>,
+}
+
+impl AccelSpectra {
+    /// The spectra of every response in `all` (Hann window, mean removed).
+    fn of(all: &[&AnalysedResponse]) -> Result<Self, AnalysisError> {
         let mut spectra = Vec::new();
         let mut envelopes = Vec::new();
         let mut cepstra = Vec::new();
-        for a in &all {
+        for a in all {
             let r = &a.response;
             spectra.push(amplitude_spectrum(
                 &r.accel,
@@ -326,47 +422,25 @@ impl DynamicsReport {
             envelopes.push(envelope_spectrum(&r.accel, r.sample_rate, Window::Hann)?);
             cepstra.push(real_cepstrum(&r.accel, r.sample_rate)?);
         }
-        let mut header = vec!["frequency_hz".to_string()];
-        header.extend(
-            all.iter()
-                .map(|a| format!("accel_amplitude_m_s2_{}", a.label.replace(' ', "_"))),
-        );
-        let mut table = CsvTable::new(header);
-        let bins = spectra
-            .iter()
-            .map(|s| s.frequencies.len())
-            .min()
-            .unwrap_or(0);
-        for k in 0..bins {
-            let mut row = vec![spectra[0].frequencies[k]];
-            row.extend(spectra.iter().map(|s| s.amplitudes[k]));
-            table.push_nums(&row);
-        }
-        table.write(&out.join("dynamics_spectrum.csv"))?;
-        let name = &self.drive.pair.name;
-        let period = 1.0 / fm;
-        let series_time: Vec<Series> = all
-            .iter()
-            .map(|a| {
-                let r = &a.response;
-                let pts =
-                    r.t.iter()
-                        .zip(&r.accel)
-                        .take_while(|(t, _)| **t - t0 <= 4.0 * period)
-                        .map(|(t, x)| ((t - t0) * 1e3, *x))
-                        .collect();
-                Series::new(a.label.clone(), pts)
-            })
-            .collect();
-        plot_lines_png(
-            &out.join("dynamics_accel_time.png"),
-            &format!("{name}: pinion acceleration x_p"),
-            "time (ms)",
-            "acceleration (m/s^2)",
-            &series_time,
-            false,
-        )?;
-        let band = |s: &crate::signal::Spectrum, f_max: f64| -> Vec<(f64, f64)> {
+        Ok(Self {
+            spectra,
+            envelopes,
+            cepstra,
+        })
+    }
+
+    /// `dynamics_spectrum.png` (up to 12 mesh orders of `fm`),
+    /// `dynamics_envelope_spectrum.png` (up to 2) and `dynamics_cepstrum.png` (up to
+    /// three mesh periods, the zero quefrency left out).
+    fn plot(
+        &self,
+        out: &Path,
+        name: &str,
+        all: &[&AnalysedResponse],
+        fm: f64,
+        period: f64,
+    ) -> Result<(), AnalysisError> {
+        let band = |s: &Spectrum, f_max: f64| -> Vec<(f64, f64)> {
             s.frequencies
                 .iter()
                 .zip(&s.amplitudes)
@@ -376,7 +450,7 @@ impl DynamicsReport {
         };
         let sp: Vec<Series> = all
             .iter()
-            .zip(&spectra)
+            .zip(&self.spectra)
             .map(|(a, s)| Series::new(a.label.clone(), band(s, 12.0 * fm)))
             .collect();
         plot_lines_png(
@@ -389,7 +463,7 @@ impl DynamicsReport {
         )?;
         let ev: Vec<Series> = all
             .iter()
-            .zip(&envelopes)
+            .zip(&self.envelopes)
             .map(|(a, s)| Series::new(a.label.clone(), band(s, 2.0 * fm)))
             .collect();
         plot_lines_png(
@@ -402,7 +476,7 @@ impl DynamicsReport {
         )?;
         let cp: Vec<Series> = all
             .iter()
-            .zip(&cepstra)
+            .zip(&self.cepstra)
             .map(|(a, c)| {
                 let pts = c
                     .quefrencies
@@ -423,7 +497,6 @@ impl DynamicsReport {
             &cp,
             false,
         )?;
-        summary.write(&out.join("summary.json"))?;
         Ok(())
     }
 }
