@@ -409,10 +409,7 @@ fn write_sweep(
 ) -> Result<(), AnalysisError> {
     let name = sweep.parameter.name();
     let mut s = parameter_summary((p, source), o)?;
-    s.set_str("sweep_parameter", name);
-    s.set_f64("sweep_from", sweep.from)?;
-    s.set_f64("sweep_to", sweep.to)?;
-    s.set_u64("sweep_count", sweep.count as u64);
+    sweep_keys(&mut s, sweep)?;
     let lles: Vec<f64> = points
         .iter()
         .map(|b| b.run.lle.unwrap_or(f64::NAN))
@@ -667,6 +664,15 @@ fn write_basin(
     Ok(())
 }
 
+/// The sweep's keys: parameter, range and count.
+fn sweep_keys(s: &mut Summary, sweep: &Sweep) -> Result<(), AnalysisError> {
+    s.set_str("sweep_parameter", sweep.parameter.name());
+    s.set_f64("sweep_from", sweep.from)?;
+    s.set_f64("sweep_to", sweep.to)?;
+    s.set_u64("sweep_count", sweep.count as u64);
+    Ok(())
+}
+
 /// Writes a continuation; returns the hysteresis range when both branches ran.
 fn write_continuation(
     out: &Path,
@@ -676,127 +682,17 @@ fn write_continuation(
     branches: &[Branch],
     threshold: f64,
 ) -> Result<Option<[f64; 2]>, AnalysisError> {
-    use crate::io::csv_table::CsvCell;
     let name = sweep.parameter.name();
     let p = src.0;
     let mut s = parameter_summary(src, o)?;
-    s.set_str("sweep_parameter", name);
-    s.set_f64("sweep_from", sweep.from)?;
-    s.set_f64("sweep_to", sweep.to)?;
-    s.set_u64("sweep_count", sweep.count as u64);
+    sweep_keys(&mut s, sweep)?;
     s.set_f64("jump_threshold", threshold)?;
-    let mut all = CsvTable::new(["direction", name, "n", "x", "v"]);
-    let mut rows = CsvTable::new([
-        "direction",
-        name,
-        "lle",
-        "motion",
-        "poincare_points",
-        "x_min",
-        "x_max",
-        "jump",
-    ]);
-    let mut series = Vec::new();
-    let (lo, hi) = branches
-        .iter()
-        .flat_map(|b| &b.points)
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), b| {
-            (lo.min(b.run.x_min), hi.max(b.run.x_max))
-        });
-    for (c, b) in branches.iter().enumerate() {
-        let d = b.direction.name();
-        let mut dots = Vec::new();
-        for (k, pt) in b.points.iter().enumerate() {
-            for (n, y) in pt.run.poincare.iter().enumerate() {
-                all.push_row(vec![
-                    CsvCell::Text(d.into()),
-                    CsvCell::Num(pt.value),
-                    CsvCell::Num(n as f64),
-                    CsvCell::Num(y[0]),
-                    CsvCell::Num(y[1]),
-                ]);
-                dots.push((pt.value, y[0]));
-            }
-            rows.push_row(vec![
-                CsvCell::Text(d.into()),
-                CsvCell::Num(pt.value),
-                CsvCell::Num(pt.run.lle.unwrap_or(f64::NAN)),
-                CsvCell::Text(pt.section.motion.to_string()),
-                CsvCell::Num(pt.section.distinct as f64),
-                CsvCell::Num(pt.run.x_min),
-                CsvCell::Num(pt.run.x_max),
-                CsvCell::Num(if b.jumps.contains(&k) { 1.0 } else { 0.0 }),
-            ]);
-        }
-        series.push(
-            Series::new(format!("sweep {d}"), dots)
-                .with_markers()
-                .with_colour(c),
-        );
-        // x_max of the branch as a line, and each jump as a vertical line midway.
-        series.push(
-            Series::new(
-                format!("x_max {d}"),
-                b.points.iter().map(|q| (q.value, q.run.x_max)).collect(),
-            )
-            .with_colour(c),
-        );
-        for (j, &k) in b.jumps.iter().enumerate() {
-            let at = 0.5 * (b.points[k - 1].value + b.points[k].value);
-            let label = if j == 0 {
-                format!("jump {d}")
-            } else {
-                String::new()
-            };
-            series.push(Series::new(label, vec![(at, lo), (at, hi)]).with_colour(2 + c));
-        }
-        let jumps: Vec<f64> = b
-            .jumps
-            .iter()
-            .map(|&k| 0.5 * (b.points[k - 1].value + b.points[k].value))
-            .collect();
-        s.set_f64_list(format!("jumps_{d}"), &jumps)?;
-        s.set_value(
-            format!("motion_{d}"),
-            serde_json::Value::Array(
-                b.points
-                    .iter()
-                    .map(|q| q.section.motion.to_string().into())
-                    .collect(),
-            ),
-        );
-        s.set_value(
-            format!("lle_{d}"),
-            nums(
-                &b.points
-                    .iter()
-                    .map(|q| q.run.lle.unwrap_or(f64::NAN))
-                    .collect::<Vec<_>>(),
-            ),
-        );
-        s.set_f64_list(
-            format!("values_{d}"),
-            &b.points.iter().map(|q| q.value).collect::<Vec<_>>(),
-        )?;
-        s.set_f64_list(
-            format!("x_max_{d}"),
-            &b.points.iter().map(|q| q.run.x_max).collect::<Vec<_>>(),
-        )?;
+    let (all, rows) = continuation_tables(name, branches);
+    let series = continuation_series(branches);
+    for b in branches {
+        branch_keys(&mut s, b)?;
     }
-    let range = match branches {
-        [up, down] => {
-            let h = hysteresis(up, down, threshold);
-            s.set_value(
-                "hysteresis_ranges",
-                serde_json::Value::Array(h.iter().map(|r| nums(r)).collect()),
-            );
-            // The widest interval.
-            h.iter()
-                .copied()
-                .max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0])))
-        }
-        _ => None,
-    };
+    let range = hysteresis_keys(&mut s, branches, threshold);
     all.write(&out.join("sdof_continuation.csv"))?;
     rows.write(&out.join("sdof_continuation_summary.csv"))?;
     plot_lines_png(
@@ -812,4 +708,149 @@ fn write_continuation(
     )?;
     s.write(&out.join("summary.json"))?;
     Ok(range)
+}
+
+/// `sdof_continuation.csv` (every section point of every branch, parameter `name`)
+/// and `sdof_continuation_summary.csv` (a row per value: LLE, class, distinct
+/// points, x range and whether a jump ends there).
+fn continuation_tables(name: &str, branches: &[Branch]) -> (CsvTable, CsvTable) {
+    use crate::io::csv_table::CsvCell;
+    let mut all = CsvTable::new(["direction", name, "n", "x", "v"]);
+    let mut rows = CsvTable::new([
+        "direction",
+        name,
+        "lle",
+        "motion",
+        "poincare_points",
+        "x_min",
+        "x_max",
+        "jump",
+    ]);
+    for b in branches {
+        let d = b.direction.name();
+        for (k, pt) in b.points.iter().enumerate() {
+            for (n, y) in pt.run.poincare.iter().enumerate() {
+                all.push_row(vec![
+                    CsvCell::Text(d.into()),
+                    CsvCell::Num(pt.value),
+                    CsvCell::Num(n as f64),
+                    CsvCell::Num(y[0]),
+                    CsvCell::Num(y[1]),
+                ]);
+            }
+            rows.push_row(vec![
+                CsvCell::Text(d.into()),
+                CsvCell::Num(pt.value),
+                CsvCell::Num(pt.run.lle.unwrap_or(f64::NAN)),
+                CsvCell::Text(pt.section.motion.to_string()),
+                CsvCell::Num(pt.section.distinct as f64),
+                CsvCell::Num(pt.run.x_min),
+                CsvCell::Num(pt.run.x_max),
+                CsvCell::Num(if b.jumps.contains(&k) { 1.0 } else { 0.0 }),
+            ]);
+        }
+    }
+    (all, rows)
+}
+
+/// The plot series of a continuation: per branch its section points, its x_max as
+/// a line, and each jump as a vertical line midway over the x range of every branch.
+fn continuation_series(branches: &[Branch]) -> Vec<Series> {
+    let (lo, hi) = branches
+        .iter()
+        .flat_map(|b| &b.points)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), b| {
+            (lo.min(b.run.x_min), hi.max(b.run.x_max))
+        });
+    let mut series = Vec::new();
+    for (c, b) in branches.iter().enumerate() {
+        let d = b.direction.name();
+        let dots = b
+            .points
+            .iter()
+            .flat_map(|pt| pt.run.poincare.iter().map(|y| (pt.value, y[0])))
+            .collect();
+        series.push(
+            Series::new(format!("sweep {d}"), dots)
+                .with_markers()
+                .with_colour(c),
+        );
+        series.push(
+            Series::new(
+                format!("x_max {d}"),
+                b.points.iter().map(|q| (q.value, q.run.x_max)).collect(),
+            )
+            .with_colour(c),
+        );
+        for (j, at) in jump_values(b).into_iter().enumerate() {
+            let label = if j == 0 {
+                format!("jump {d}")
+            } else {
+                String::new()
+            };
+            series.push(Series::new(label, vec![(at, lo), (at, hi)]).with_colour(2 + c));
+        }
+    }
+    series
+}
+
+/// The parameter values of a branch's jumps, midway between the values either side.
+fn jump_values(b: &Branch) -> Vec<f64> {
+    b.jumps
+        .iter()
+        .map(|&k| 0.5 * (b.points[k - 1].value + b.points[k].value))
+        .collect()
+}
+
+/// A branch's keys, suffixed by its direction: jumps, motion classes, LLEs, values
+/// and x_max.
+fn branch_keys(s: &mut Summary, b: &Branch) -> Result<(), AnalysisError> {
+    let d = b.direction.name();
+    s.set_f64_list(format!("jumps_{d}"), &jump_values(b))?;
+    s.set_value(
+        format!("motion_{d}"),
+        serde_json::Value::Array(
+            b.points
+                .iter()
+                .map(|q| q.section.motion.to_string().into())
+                .collect(),
+        ),
+    );
+    s.set_value(
+        format!("lle_{d}"),
+        nums(
+            &b.points
+                .iter()
+                .map(|q| q.run.lle.unwrap_or(f64::NAN))
+                .collect::<Vec<_>>(),
+        ),
+    );
+    s.set_f64_list(
+        format!("values_{d}"),
+        &b.points.iter().map(|q| q.value).collect::<Vec<_>>(),
+    )?;
+    s.set_f64_list(
+        format!("x_max_{d}"),
+        &b.points.iter().map(|q| q.run.x_max).collect::<Vec<_>>(),
+    )?;
+    Ok(())
+}
+
+/// With an up and a down branch: their `hysteresis_ranges` key, and the widest
+/// range returned.
+fn hysteresis_keys(s: &mut Summary, branches: &[Branch], threshold: f64) -> Option<[f64; 2]> {
+    match branches {
+        [up, down] => {
+            let h = hysteresis(up, down, threshold);
+            s.set_value(
+                "hysteresis_ranges",
+                serde_json::Value::Array(h.iter().map(|r| nums(r)).collect()),
+            );
+            // The widest interval.
+            h.iter()
+                .copied()
+                .max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0])))
+        }
+        _ => None,
+    }
 }
