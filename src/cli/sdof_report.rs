@@ -13,6 +13,7 @@
 //! from a cylindrical pair's potential-energy stiffness (`[PAIR]`, `--worn-cycles`)
 //! is [`crate::analysis::pair_stiffness_series`].
 
+use super::limits::{self, command_line};
 use crate::analysis::options::SdofOptions;
 use crate::analysis::options::Sweep;
 use crate::analysis::options::{BasinGrid, Direction, StartBox, StartDesign, start_points};
@@ -177,18 +178,7 @@ impl SdofArgs {
     /// The model parameters, run options and mode; errors name the option, and every
     /// check is done here, before any long work.
     pub fn settings(&self) -> Result<(SdofParams, SdofOptions, SdofMode), Error> {
-        let cli = |reason: String| Error::Check {
-            step: "command line",
-            reason,
-        };
-        let ste = match (self.ste_amplitude, self.ste.is_empty()) {
-            (Some(_), false) => {
-                return Err(cli("--ste-amplitude and --ste both given: use one".into()));
-            }
-            (Some(f), true) => vec![f],
-            (None, false) => self.ste.clone(),
-            (None, true) => PUBLIC_STE.to_vec(),
-        };
+        let ste = self.ste_harmonics()?;
         let (stiffness, stiffness_sin, _) = self.stiffness_series()?;
         let params = SdofParams {
             zeta: self.zeta,
@@ -200,21 +190,7 @@ impl SdofArgs {
             ste,
         };
         params.validate().map_err(option_error)?;
-        let initial = match self.initial.as_slice() {
-            [] => None,
-            [x, v] if x.is_finite() && v.is_finite() => Some([*x, *v]),
-            [x, v] => {
-                return Err(cli(format!(
-                    "--initial: the state ({x}, {v}) is not finite"
-                )));
-            }
-            other => {
-                return Err(cli(format!(
-                    "--initial: needs X,V (two numbers), got {} values",
-                    other.len()
-                )));
-            }
-        };
+        let initial = self.initial_state()?;
         let sweep = self
             .sweep
             .as_deref()
@@ -227,50 +203,126 @@ impl SdofArgs {
             .map(Direction::parse)
             .transpose()
             .map_err(option_error)?;
+        self.check_jump_threshold()?;
+        self.check_mode_options(sweep.is_some(), direction.is_some(), initial.is_some())?;
+        let design = self.start_design()?;
+        let mode = self.mode(&params, sweep, direction, design)?;
+        let defaults = SdofOptions::default();
+        let (transient_periods, periods, history) = self.run_periods(&mode, &defaults)?;
+        let options = SdofOptions {
+            transient_periods,
+            periods,
+            history_periods: history,
+            initial,
+            lyapunov: !matches!(mode, SdofMode::Basin(_)),
+            ..defaults
+        };
+        Ok((params, options, mode))
+    }
+
+    /// The STE harmonics from `--ste-amplitude` or `--ste` (default: the public set).
+    fn ste_harmonics(&self) -> Result<Vec<f64>, Error> {
+        Ok(match (self.ste_amplitude, self.ste.is_empty()) {
+            (Some(_), false) => {
+                return Err(command_line(
+                    "--ste-amplitude and --ste both given: use one".into(),
+                ));
+            }
+            (Some(f), true) => vec![f],
+            (None, false) => self.ste.clone(),
+            (None, true) => PUBLIC_STE.to_vec(),
+        })
+    }
+
+    /// The `--initial` state X,V, if given.
+    fn initial_state(&self) -> Result<Option<[f64; 2]>, Error> {
+        match self.initial.as_slice() {
+            [] => Ok(None),
+            [x, v] if x.is_finite() && v.is_finite() => Ok(Some([*x, *v])),
+            [x, v] => Err(command_line(format!(
+                "--initial: the state ({x}, {v}) is not finite"
+            ))),
+            other => Err(command_line(format!(
+                "--initial: needs X,V (two numbers), got {} values",
+                other.len()
+            ))),
+        }
+    }
+
+    /// Refuses a `--jump-threshold` outside (0, 1).
+    fn check_jump_threshold(&self) -> Result<(), Error> {
         if !(self.jump_threshold.is_finite()
             && self.jump_threshold > 0.0
             && self.jump_threshold < 1.0)
         {
-            return Err(cli(format!(
+            return Err(command_line(format!(
                 "--jump-threshold must be in (0, 1), got {}",
                 self.jump_threshold
             )));
         }
+        Ok(())
+    }
+
+    /// Refuses options that do not go together: more than one of `--sweep`,
+    /// `--starts` and `--basin`, `--continuation` without `--sweep`, `--box` without
+    /// `--starts`, `--initial` with `--starts` or `--basin`.
+    fn check_mode_options(
+        &self,
+        sweep: bool,
+        continuation: bool,
+        initial: bool,
+    ) -> Result<(), Error> {
         let given = [
-            ("--sweep", sweep.is_some()),
+            ("--sweep", sweep),
             ("--starts", self.starts.is_some()),
             ("--basin", self.basin.is_some()),
         ];
         let modes: Vec<&str> = given.iter().filter(|g| g.1).map(|g| g.0).collect();
         if modes.len() > 1 {
-            return Err(cli(format!(
+            return Err(command_line(format!(
                 "{} cannot be combined: use one",
                 modes.join(" and ")
             )));
         }
-        if direction.is_some() && sweep.is_none() {
-            return Err(cli("--continuation needs --sweep".into()));
+        if continuation && !sweep {
+            return Err(command_line("--continuation needs --sweep".into()));
         }
         if self.start_box.is_some() && self.starts.is_none() {
-            return Err(cli("--box needs --starts".into()));
+            return Err(command_line("--box needs --starts".into()));
         }
-        if initial.is_some() && (self.starts.is_some() || self.basin.is_some()) {
-            return Err(cli(format!(
+        if initial && (self.starts.is_some() || self.basin.is_some()) {
+            return Err(command_line(format!(
                 "--initial and {} both given: the starts come from {}",
                 modes[0], modes[0]
             )));
         }
-        let design = match self.design.trim() {
-            "lhs" => StartDesign::LatinHypercube { seed: self.seed },
-            "grid" => StartDesign::Grid,
-            other => {
-                return Err(cli(format!("--design: `{other}`: expected lhs or grid")));
-            }
-        };
-        let mode = if let Some(n) = self.starts {
+        Ok(())
+    }
+
+    /// The `--design` of the starts.
+    fn start_design(&self) -> Result<StartDesign, Error> {
+        match self.design.trim() {
+            "lhs" => Ok(StartDesign::LatinHypercube { seed: self.seed }),
+            "grid" => Ok(StartDesign::Grid),
+            other => Err(command_line(format!(
+                "--design: `{other}`: expected lhs or grid"
+            ))),
+        }
+    }
+
+    /// The mode: starts over a box, a basin map, a sweep (with its continuation
+    /// direction) or one point.
+    fn mode(
+        &self,
+        params: &SdofParams,
+        sweep: Option<Sweep>,
+        direction: Option<Direction>,
+        design: StartDesign,
+    ) -> Result<SdofMode, Error> {
+        Ok(if let Some(n) = self.starts {
             let start_box = match &self.start_box {
                 Some(b) => StartBox::parse(b).map_err(option_error)?,
-                None => StartBox::default_for(&params),
+                None => StartBox::default_for(params),
             };
             let starts = start_points(&start_box, n, design).map_err(option_error)?;
             SdofMode::Starts {
@@ -284,8 +336,17 @@ impl SdofArgs {
             SdofMode::Sweep(sweep, direction)
         } else {
             SdofMode::Point
-        };
-        let defaults = SdofOptions::default();
+        })
+    }
+
+    /// Transient, recorded and history periods of `mode` (`--transient-periods` and
+    /// `--periods` over the mode's defaults), within the caps of each run and of the
+    /// mode's runs together.
+    fn run_periods(
+        &self,
+        mode: &SdofMode,
+        defaults: &SdofOptions,
+    ) -> Result<(usize, usize, usize), Error> {
         let (transient, periods, history) = match mode {
             SdofMode::Sweep(..) => (300, 200, 0),
             SdofMode::Basin(_) => (BASIN_TRANSIENT, BASIN_PERIODS, 0),
@@ -297,7 +358,6 @@ impl SdofArgs {
             ),
         };
         let periods = self.periods.unwrap_or(periods);
-        use super::limits;
         limits::count("--periods", periods, 1, limits::MAX_SDOF_PERIODS)?;
         let transient_periods = self.transient_periods.unwrap_or(transient);
         limits::count(
@@ -306,16 +366,7 @@ impl SdofArgs {
             0,
             limits::MAX_SDOF_PERIODS,
         )?;
-        // Runs of the mode: sweep values (twice for `both`), starts or basin cells.
-        let values = match &mode {
-            SdofMode::Sweep(s, d) => {
-                limits::count("--sweep COUNT", s.count, 1, limits::MAX_SDOF_SWEEP)?;
-                s.count * if *d == Some(Direction::Both) { 2 } else { 1 }
-            }
-            SdofMode::Starts { starts, .. } => starts.len(),
-            SdofMode::Basin(b) => b.nx * b.nv,
-            SdofMode::Point => 1,
-        };
+        let values = mode_runs(mode)?;
         let total = (periods + transient_periods) as f64 * values as f64;
         if total > limits::MAX_SDOF_TOTAL_PERIODS {
             return Err(limits::command_line(format!(
@@ -324,16 +375,22 @@ impl SdofArgs {
                 limits::MAX_SDOF_TOTAL_PERIODS
             )));
         }
-        let options = SdofOptions {
-            transient_periods,
-            periods,
-            history_periods: history,
-            initial,
-            lyapunov: !matches!(mode, SdofMode::Basin(_)),
-            ..defaults
-        };
-        Ok((params, options, mode))
+        Ok((transient_periods, periods, history))
     }
+}
+
+/// Runs of the mode: sweep values (twice for `both`, the count within its cap),
+/// starts or basin cells.
+fn mode_runs(mode: &SdofMode) -> Result<usize, Error> {
+    Ok(match mode {
+        SdofMode::Sweep(s, d) => {
+            limits::count("--sweep COUNT", s.count, 1, limits::MAX_SDOF_SWEEP)?;
+            s.count * if *d == Some(Direction::Both) { 2 } else { 1 }
+        }
+        SdofMode::Starts { starts, .. } => starts.len(),
+        SdofMode::Basin(b) => b.nx * b.nv,
+        SdofMode::Point => 1,
+    })
 }
 
 /// Transient and recorded periods of each start of a basin map (no exponent per
