@@ -197,9 +197,15 @@ impl MeshEstimate {
     pub fn mesh_bytes(&self) -> f64 {
         self.nodes * MESH_BYTES_PER_NODE
     }
-    /// Memory of factoring and solving (the `stiffness` and `ltca` commands).
+    /// Memory of factoring and solving with both factors held (the `stress` and `ltca`
+    /// commands).
     pub fn factor_bytes(&self) -> f64 {
         self.mesh_bytes() + crate::fe::memory::solve_bytes_estimate(self.equations())
+    }
+    /// Memory of factoring and condensing one member after the other (the `stiffness`
+    /// command without `--compare-ccx`).
+    pub fn released_factor_bytes(&self) -> f64 {
+        self.mesh_bytes() + crate::fe::memory::released_solve_bytes_estimate(self.equations())
     }
 }
 

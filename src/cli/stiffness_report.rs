@@ -78,7 +78,13 @@ pub fn run_stiffness(args: &StiffnessArgs) -> Result<(), Error> {
         " s",
     )?;
     limits::loaded_teeth(args.teeth, false)?;
-    limits::check_mesh("stiffness", args.teeth, density, |e| e.factor_bytes())?;
+    limits::check_mesh("stiffness", args.teeth, density, |e| {
+        if args.compare_ccx {
+            e.factor_bytes()
+        } else {
+            e.released_factor_bytes()
+        }
+    })?;
     let pair = load_pair(args.pair.as_deref())?;
     let drive = FaceGearDrive::try_new(&pair)?;
     let mut settings = StiffnessSettings::new(&drive);

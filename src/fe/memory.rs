@@ -64,9 +64,24 @@ impl PhasePeaks {
 pub const SOLVE_BYTES_COEFF: f64 = 114.0;
 
 /// Estimated peak memory (bytes) of factoring and condensing models with `equations`
-/// equations in all, before any assembly.
+/// equations in all, both factors held, before any assembly.
 pub fn solve_bytes_estimate(equations: f64) -> f64 {
     SOLVE_BYTES_COEFF * equations.max(0.0).powf(4.0 / 3.0)
+}
+
+/// Bytes per equations^(4/3) when the members are factored and condensed one after the
+/// other, each factor released before the next member is assembled
+/// (`stiffness::FactorRetention::Release`): the larger member's factor and assembly
+/// beside the first member's compliance matrix. Measured: the seed model peaks at
+/// 5,575 MB (the factor phase of the second member, `factor_peak_memory_mb`; the
+/// condensation 5,504 MB, the contact 863 MB), 60.6 x 972,504^(4/3); with both factors
+/// held the same run peaked at 10,753 MB ([`SOLVE_BYTES_COEFF`]).
+pub const RELEASED_SOLVE_BYTES_COEFF: f64 = 62.0;
+
+/// Estimated peak memory (bytes) of the released solve of models with `equations`
+/// equations in all.
+pub fn released_solve_bytes_estimate(equations: f64) -> f64 {
+    RELEASED_SOLVE_BYTES_COEFF * equations.max(0.0).powf(4.0 / 3.0)
 }
 
 #[cfg(test)]
@@ -85,6 +100,15 @@ mod tests {
         // Eight times the equations: 16 times the memory.
         let r = solve_bytes_estimate(8.0 * 972_504.0) / e;
         assert!((r - 16.0).abs() < 1e-9, "{r}");
+    }
+
+    #[test]
+    fn the_released_estimate_covers_the_measured_seed_run() {
+        // Largest phase peak of the released seed `stiffness` run (factor_peak_memory_mb).
+        let measured = 5575.0 * 1024.0 * 1024.0;
+        let e = released_solve_bytes_estimate(972_504.0);
+        assert!(e >= measured && e <= 1.1 * measured, "{e} vs {measured}");
+        assert!(e < 0.6 * solve_bytes_estimate(972_504.0));
     }
 
     #[test]
