@@ -305,8 +305,39 @@ fn id_lines(out: &mut String, ids: impl Iterator<Item = usize>) {
     out.push('\n');
 }
 
-/// Renders the deck text.
-pub fn render_deck(a: &Assembly, o: &DeckOptions) -> Result<(String, FeModel), IoError> {
+/// The 1-based ids of the reference (and, for ccx, rotation) nodes, numbered after the
+/// mesh nodes.
+#[derive(Debug, Clone, Copy)]
+struct RefNodes {
+    p_ref: usize,
+    p_rot: usize,
+    f_ref: usize,
+    f_rot: usize,
+}
+
+impl RefNodes {
+    /// The four ids after `n` mesh nodes.
+    fn after(n: usize) -> Self {
+        Self {
+            p_ref: n + 1,
+            p_rot: n + 2,
+            f_ref: n + 3,
+            f_rot: n + 4,
+        }
+    }
+}
+
+/// The deck text under construction, with what every section needs: the dialect and
+/// the reference node ids.
+struct DeckText {
+    s: String,
+    ccx: bool,
+    ids: RefNodes,
+}
+
+/// Rejects non-positive material, load and penalty values and an assembly with no
+/// contact pair.
+fn check_deck_inputs(a: &Assembly, o: &DeckOptions) -> Result<(), IoError> {
     for (what, v) in [
         ("youngs_modulus", o.youngs_modulus),
         ("torque", o.torque),
@@ -326,179 +357,267 @@ pub fn render_deck(a: &Assembly, o: &DeckOptions) -> Result<(String, FeModel), I
             "no tooth pair is close enough to touch at this mesh position".into(),
         ));
     }
-    let model = FeModel::new(a, o.element);
-    let mut s = String::with_capacity(model.nodes.len() * 80 + model.elements() * 60);
-    let n = model.nodes.len();
-    // Reference (and, for ccx, rotation) nodes after the mesh nodes, 1-based ids.
-    let (p_ref, p_rot, f_ref, f_rot) = (n + 1, n + 2, n + 3, n + 4);
-    let sign = if a.side == Side::MinusX { 1.0 } else { -1.0 };
-    let ccx = o.dialect == Dialect::Calculix;
-    let _ = writeln!(
-        s,
-        "** facegear FE deck ({}), {} teeth per member, mesh position {}/{}\n\
-         ** phi1 = {} rad, phi2 = {} rad; units mm, N, MPa\n*HEADING\nfacegear mesh",
-        if ccx { "CalculiX" } else { "Abaqus" },
-        a.pinion.teeth.len(),
-        a.position.k,
-        a.position.of,
-        real(a.phi1)?,
-        real(a.phi2)?
-    );
-    // One *NODE block (meshio reads only the last one), the reference nodes last.
-    s.push_str("*NODE, NSET=NALL\n");
-    for (i, p) in model.nodes.iter().enumerate() {
+    Ok(())
+}
+
+impl DeckText {
+    /// The comment header and `*HEADING`.
+    fn header(&mut self, a: &Assembly) -> Result<(), IoError> {
         let _ = writeln!(
-            s,
-            "{}, {}, {}, {}",
-            i + 1,
-            real(p.x)?,
-            real(p.y)?,
-            real(p.z)?
+            self.s,
+            "** facegear FE deck ({}), {} teeth per member, mesh position {}/{}\n\
+             ** phi1 = {} rad, phi2 = {} rad; units mm, N, MPa\n*HEADING\nfacegear mesh",
+            if self.ccx { "CalculiX" } else { "Abaqus" },
+            a.pinion.teeth.len(),
+            a.position.k,
+            a.position.of,
+            real(a.phi1)?,
+            real(a.phi2)?
         );
+        Ok(())
     }
-    let axes = [a.pinion_axis, a.face_gear_axis];
-    let refs = if ccx {
-        vec![
-            (p_ref, axes[0].0),
-            (p_rot, axes[0].0),
-            (f_ref, axes[1].0),
-            (f_rot, axes[1].0),
-        ]
-    } else {
-        vec![(p_ref, axes[0].0), (f_ref, axes[1].0)]
-    };
-    for (id, p) in &refs {
-        let _ = writeln!(s, "{id}, {}, {}, {}", real(p.x)?, real(p.y)?, real(p.z)?);
-    }
-    s.push_str("*NSET, NSET=REFNODES\n");
-    id_lines(&mut s, refs.iter().map(|(id, _)| *id));
-    let mut first = 1usize;
-    for b in &model.bodies {
-        let _ = writeln!(s, "*ELEMENT, TYPE={}, ELSET={}", o.element.name(), b.name);
-        for (k, e) in b.elements.iter().enumerate() {
-            let _ = write!(s, "{}", first + k);
-            for (j, id) in e.iter().enumerate() {
-                s.push_str(if j == 15 { ",\n" } else { ", " });
-                let _ = write!(s, "{}", id + 1);
-            }
-            s.push('\n');
-        }
-        first += b.elements.len();
-    }
-    let mut first = 1usize;
-    for b in &model.bodies {
-        let _ = writeln!(s, "*NSET, NSET={}_HUB", b.name);
-        id_lines(&mut s, b.hub_nodes.iter().map(|i| i + 1));
-        let mut teeth: Vec<i32> = b.element_tooth.clone();
-        teeth.sort_unstable();
-        teeth.dedup();
-        for t in teeth {
-            let _ = writeln!(s, "*ELSET, ELSET={}_TOOTH{}", b.name, index_name(t));
-            id_lines(
-                &mut s,
-                b.element_tooth
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, x)| **x == t)
-                    .map(|(k, _)| first + k),
-            );
-        }
-        for (name, faces) in &b.surfaces {
-            let _ = writeln!(s, "*SURFACE, NAME={name}, TYPE=ELEMENT");
-            for (e, f) in faces {
-                let _ = writeln!(s, "{}, S{f}", first + e);
-            }
-        }
-        first += b.elements.len();
-    }
-    let _ = writeln!(
-        s,
-        "*MATERIAL, NAME=STEEL\n*ELASTIC\n{}, {}",
-        real(o.youngs_modulus)?,
-        real(o.poisson_ratio)?
-    );
-    for b in &model.bodies {
-        let _ = writeln!(s, "*SOLID SECTION, ELSET={}, MATERIAL=STEEL", b.name);
-    }
-    if ccx {
-        let _ = writeln!(
-            s,
-            "*NSET, NSET=ROTNODES\n{p_rot}, {f_rot}\n\
-             *RIGID BODY, NSET=PINION_HUB, REF NODE={p_ref}, ROT NODE={p_rot}\n\
-             *RIGID BODY, NSET=FACEGEAR_HUB, REF NODE={f_ref}, ROT NODE={f_rot}"
-        );
-    } else {
-        for (b, r) in [("PINION", p_ref), ("FACEGEAR", f_ref)] {
+
+    /// One `*NODE` block (meshio reads only the last one), the reference nodes last,
+    /// and the `REFNODES` set.
+    fn nodes(&mut self, a: &Assembly, model: &FeModel) -> Result<(), IoError> {
+        let s = &mut self.s;
+        s.push_str("*NODE, NSET=NALL\n");
+        for (i, p) in model.nodes.iter().enumerate() {
             let _ = writeln!(
                 s,
-                "*SURFACE, NAME={b}_HUB_S, TYPE=NODE\n{b}_HUB, 1.\n\
-                 *COUPLING, CONSTRAINT NAME={b}_HUB_C, REF NODE={r}, SURFACE={b}_HUB_S\n*KINEMATIC"
+                "{}, {}, {}, {}",
+                i + 1,
+                real(p.x)?,
+                real(p.y)?,
+                real(p.z)?
             );
         }
+        let axes = [a.pinion_axis, a.face_gear_axis];
+        let RefNodes {
+            p_ref,
+            p_rot,
+            f_ref,
+            f_rot,
+        } = self.ids;
+        let refs = if self.ccx {
+            vec![
+                (p_ref, axes[0].0),
+                (p_rot, axes[0].0),
+                (f_ref, axes[1].0),
+                (f_rot, axes[1].0),
+            ]
+        } else {
+            vec![(p_ref, axes[0].0), (f_ref, axes[1].0)]
+        };
+        for (id, p) in &refs {
+            let _ = writeln!(s, "{id}, {}, {}, {}", real(p.x)?, real(p.y)?, real(p.z)?);
+        }
+        s.push_str("*NSET, NSET=REFNODES\n");
+        id_lines(s, refs.iter().map(|(id, _)| *id));
+        Ok(())
     }
-    s.push_str("*SURFACE INTERACTION, NAME=TOOTH_CONTACT\n");
-    if ccx {
+
+    /// One `*ELEMENT` block per body, elements numbered on from body to body.
+    fn elements(&mut self, model: &FeModel, element: ElementType) {
+        let s = &mut self.s;
+        let mut first = 1usize;
+        for b in &model.bodies {
+            let _ = writeln!(s, "*ELEMENT, TYPE={}, ELSET={}", element.name(), b.name);
+            for (k, e) in b.elements.iter().enumerate() {
+                let _ = write!(s, "{}", first + k);
+                for (j, id) in e.iter().enumerate() {
+                    s.push_str(if j == 15 { ",\n" } else { ", " });
+                    let _ = write!(s, "{}", id + 1);
+                }
+                s.push('\n');
+            }
+            first += b.elements.len();
+        }
+    }
+
+    /// Per body: the hub node set, one element set per tooth and the flank surfaces.
+    fn sets_and_surfaces(&mut self, model: &FeModel) {
+        let s = &mut self.s;
+        let mut first = 1usize;
+        for b in &model.bodies {
+            let _ = writeln!(s, "*NSET, NSET={}_HUB", b.name);
+            id_lines(s, b.hub_nodes.iter().map(|i| i + 1));
+            let mut teeth: Vec<i32> = b.element_tooth.clone();
+            teeth.sort_unstable();
+            teeth.dedup();
+            for t in teeth {
+                let _ = writeln!(s, "*ELSET, ELSET={}_TOOTH{}", b.name, index_name(t));
+                id_lines(
+                    s,
+                    b.element_tooth
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, x)| **x == t)
+                        .map(|(k, _)| first + k),
+                );
+            }
+            for (name, faces) in &b.surfaces {
+                let _ = writeln!(s, "*SURFACE, NAME={name}, TYPE=ELEMENT");
+                for (e, f) in faces {
+                    let _ = writeln!(s, "{}, S{f}", first + e);
+                }
+            }
+            first += b.elements.len();
+        }
+    }
+
+    /// The steel material and one solid section per body.
+    fn material(&mut self, model: &FeModel, o: &DeckOptions) -> Result<(), IoError> {
         let _ = writeln!(
-            s,
-            "*SURFACE BEHAVIOR, PRESSURE-OVERCLOSURE=LINEAR\n{}, 0.1, 0.001",
-            real(o.penalty)?
+            self.s,
+            "*MATERIAL, NAME=STEEL\n*ELASTIC\n{}, {}",
+            real(o.youngs_modulus)?,
+            real(o.poisson_ratio)?
         );
-    } else {
-        s.push_str("*SURFACE BEHAVIOR, PENALTY\n*CONTACT CONTROLS, AUTOMATIC TOLERANCES\n");
+        for b in &model.bodies {
+            let _ = writeln!(self.s, "*SOLID SECTION, ELSET={}, MATERIAL=STEEL", b.name);
+        }
+        Ok(())
     }
-    for pair in &a.pairs {
-        let _ = writeln!(
-            s,
-            "*CONTACT PAIR, INTERACTION=TOOTH_CONTACT, TYPE=SURFACE TO SURFACE\n{}, {}",
-            surface_name(Member::Pinion, pair.pinion_flank, pair.side),
-            surface_name(Member::FaceGear, pair.face_gear_tooth, pair.side)
-        );
-    }
-    // Supports: the face gear held, the pinion free about its axis (z_f).
-    let supports = |s: &mut String| {
-        if ccx {
+
+    /// The hubs tied to their reference nodes: `*RIGID BODY` (ccx) or `*COUPLING` /
+    /// `*KINEMATIC` (Abaqus).
+    fn hub_ties(&mut self) {
+        let RefNodes {
+            p_ref,
+            p_rot,
+            f_ref,
+            f_rot,
+        } = self.ids;
+        if self.ccx {
             let _ = writeln!(
-                s,
+                self.s,
+                "*NSET, NSET=ROTNODES\n{p_rot}, {f_rot}\n\
+                 *RIGID BODY, NSET=PINION_HUB, REF NODE={p_ref}, ROT NODE={p_rot}\n\
+                 *RIGID BODY, NSET=FACEGEAR_HUB, REF NODE={f_ref}, ROT NODE={f_rot}"
+            );
+        } else {
+            for (b, r) in [("PINION", p_ref), ("FACEGEAR", f_ref)] {
+                let _ = writeln!(
+                    self.s,
+                    "*SURFACE, NAME={b}_HUB_S, TYPE=NODE\n{b}_HUB, 1.\n\
+                     *COUPLING, CONSTRAINT NAME={b}_HUB_C, REF NODE={r}, SURFACE={b}_HUB_S\n*KINEMATIC"
+                );
+            }
+        }
+    }
+
+    /// The penalty surface interaction and one contact pair per tooth pair that can
+    /// touch.
+    fn contact(&mut self, a: &Assembly, o: &DeckOptions) -> Result<(), IoError> {
+        self.s
+            .push_str("*SURFACE INTERACTION, NAME=TOOTH_CONTACT\n");
+        if self.ccx {
+            let _ = writeln!(
+                self.s,
+                "*SURFACE BEHAVIOR, PRESSURE-OVERCLOSURE=LINEAR\n{}, 0.1, 0.001",
+                real(o.penalty)?
+            );
+        } else {
+            self.s
+                .push_str("*SURFACE BEHAVIOR, PENALTY\n*CONTACT CONTROLS, AUTOMATIC TOLERANCES\n");
+        }
+        for pair in &a.pairs {
+            let _ = writeln!(
+                self.s,
+                "*CONTACT PAIR, INTERACTION=TOOTH_CONTACT, TYPE=SURFACE TO SURFACE\n{}, {}",
+                surface_name(Member::Pinion, pair.pinion_flank, pair.side),
+                surface_name(Member::FaceGear, pair.face_gear_tooth, pair.side)
+            );
+        }
+        Ok(())
+    }
+
+    /// Supports: the face gear held, the pinion free about its axis (z_f).
+    fn supports(&mut self) {
+        let RefNodes {
+            p_ref,
+            p_rot,
+            f_ref,
+            f_rot,
+        } = self.ids;
+        if self.ccx {
+            let _ = writeln!(
+                self.s,
                 "{f_ref}, 1, 3\n{f_rot}, 1, 3\n{p_ref}, 1, 3\n{p_rot}, 1, 2"
             );
         } else {
-            let _ = writeln!(s, "{f_ref}, 1, 6\n{p_ref}, 1, 5");
+            let _ = writeln!(self.s, "{f_ref}, 1, 6\n{p_ref}, 1, 5");
         }
-    };
-    let (rot_node, rot_dof) = if ccx { (p_rot, 3) } else { (p_ref, 6) };
-    s.push_str("*BOUNDARY\n");
-    supports(&mut s);
-    let prints = |s: &mut String| {
-        if ccx {
-            s.push_str(
+    }
+
+    /// The node and contact output requests of a step.
+    fn prints(&mut self) {
+        if self.ccx {
+            self.s.push_str(
                 "*NODE PRINT, NSET=ROTNODES\nU\n*NODE PRINT, NSET=ROTNODES\nRF\n\
                  *CONTACT PRINT\nCSTR, CDIS\n",
             );
         } else {
-            s.push_str(
+            self.s.push_str(
                 "*NODE PRINT, NSET=REFNODES\nU, UR\n*NODE PRINT, NSET=REFNODES\nRF, RM\n\
                  *CONTACT PRINT\nCSTRESS, CDISP\n",
             );
         }
+    }
+
+    /// The supports, then step 1 (a small pinion rotation closes the contact) and
+    /// step 2 (the rotation released, the pinion torque applied).
+    fn steps(&mut self, a: &Assembly, o: &DeckOptions) -> Result<(), IoError> {
+        let sign = if a.side == Side::MinusX { 1.0 } else { -1.0 };
+        let (rot_node, rot_dof) = if self.ccx {
+            (self.ids.p_rot, 3)
+        } else {
+            (self.ids.p_ref, 6)
+        };
+        self.s.push_str("*BOUNDARY\n");
+        self.supports();
+        let _ = writeln!(
+            self.s,
+            "** Step 1: close the contact by a small pinion rotation\n\
+             *STEP, NLGEOM, INC=200\n*STATIC\n0.25, 1., 1e-06, 1.\n*BOUNDARY\n{rot_node}, {rot_dof}, {rot_dof}, {}",
+            real(sign * o.closing_rotation)?
+        );
+        self.prints();
+        self.s
+            .push_str("*END STEP\n** Step 2: release the rotation, apply the pinion torque\n");
+        self.s
+            .push_str("*STEP, NLGEOM, INC=200\n*STATIC\n0.1, 1., 1e-06, 0.5\n*BOUNDARY, OP=NEW\n");
+        self.supports();
+        let _ = writeln!(
+            self.s,
+            "*CLOAD\n{rot_node}, {rot_dof}, {}",
+            real(sign * o.torque)?
+        );
+        self.prints();
+        self.s.push_str("*END STEP\n");
+        Ok(())
+    }
+}
+
+/// Renders the deck text.
+pub fn render_deck(a: &Assembly, o: &DeckOptions) -> Result<(String, FeModel), IoError> {
+    check_deck_inputs(a, o)?;
+    let model = FeModel::new(a, o.element);
+    let mut deck = DeckText {
+        s: String::with_capacity(model.nodes.len() * 80 + model.elements() * 60),
+        ccx: o.dialect == Dialect::Calculix,
+        ids: RefNodes::after(model.nodes.len()),
     };
-    let _ = writeln!(
-        s,
-        "** Step 1: close the contact by a small pinion rotation\n\
-         *STEP, NLGEOM, INC=200\n*STATIC\n0.25, 1., 1e-06, 1.\n*BOUNDARY\n{rot_node}, {rot_dof}, {rot_dof}, {}",
-        real(sign * o.closing_rotation)?
-    );
-    prints(&mut s);
-    s.push_str("*END STEP\n** Step 2: release the rotation, apply the pinion torque\n");
-    s.push_str("*STEP, NLGEOM, INC=200\n*STATIC\n0.1, 1., 1e-06, 0.5\n*BOUNDARY, OP=NEW\n");
-    supports(&mut s);
-    let _ = writeln!(
-        s,
-        "*CLOAD\n{rot_node}, {rot_dof}, {}",
-        real(sign * o.torque)?
-    );
-    prints(&mut s);
-    s.push_str("*END STEP\n");
-    Ok((s, model))
+    deck.header(a)?;
+    deck.nodes(a, &model)?;
+    deck.elements(&model, o.element);
+    deck.sets_and_surfaces(&model);
+    deck.material(&model, o)?;
+    deck.hub_ties();
+    deck.contact(a, o)?;
+    deck.steps(a, o)?;
+    Ok((deck.s, model))
 }
 
 /// Writes the deck atomically; returns its size in bytes and the model written.
