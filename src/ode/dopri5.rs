@@ -325,172 +325,333 @@ where
     if !finite(&y0) {
         return Err(OdeError::NonFinite { t: t0 });
     }
-    let mut events = EventState::new(system, t0, &y0)?;
+    let events = EventState::new(system, t0, &y0)?;
     let mut stats = Stats::default();
-    let (mut t, mut y) = (t0, y0);
     let zero = SVector::<f64, N>::zeros();
     let mut k = [zero; 7];
-    let mut kt = [zero; 7];
-    k[0] = system.rhs(t, &y);
+    k[0] = system.rhs(t0, &y0);
     stats.rhs_evals += 1;
     if !finite(&k[0]) {
-        return Err(OdeError::NonFinite { t });
+        return Err(OdeError::NonFinite { t: t0 });
     }
-    observer.sample(t, &y);
+    observer.sample(t0, &y0);
     if t_end == t0 {
-        return Ok(Solution { t, y, stats });
+        return Ok(Solution {
+            t: t0,
+            y: y0,
+            stats,
+        });
     }
-    let mut next_out: u64 = 1;
-    let mut h = match p.h0 {
+    let h = match p.h0 {
         Some(h0) => h0,
         None => initial_step(system, t0, &y0, &k[0], p, &mut stats.rhs_evals),
     };
-    let mut rejected_last = false;
-    let mut non_finite = 0;
-    let mut stalled_events = 0;
+    let run = Dopri5Run {
+        system,
+        observer,
+        p,
+        events,
+        stats,
+        t0,
+        t_end,
+        t: t0,
+        y: y0,
+        k,
+        kt: [zero; 7],
+        h,
+        next_out: 1,
+        rejected_last: false,
+        non_finite: 0,
+        stalled_events: 0,
+    };
+    run.integrate()
+}
 
-    while t < t_end {
-        if stats.accepted + stats.rejected >= p.max_steps {
+/// The state of a [`dopri5`] integration between steps.
+struct Dopri5Run<'a, S: ?Sized, O: ?Sized, const N: usize> {
+    system: &'a S,
+    observer: &'a mut O,
+    p: &'a Dopri5Params,
+    events: EventState,
+    stats: Stats,
+    t0: f64,
+    t_end: f64,
+    /// The current point $(t_n, y_n)$.
+    t: f64,
+    y: SVector<f64, N>,
+    /// The stages of the current step ($k_1 = f(t_n, y_n)$ on entry).
+    k: [SVector<f64, N>; 7],
+    /// The stages of a step shortened to an event.
+    kt: [SVector<f64, N>; 7],
+    /// The step to try next.
+    h: f64,
+    /// Index of the next point of the output grid.
+    next_out: u64,
+    rejected_last: bool,
+    /// Consecutive non-finite trial steps.
+    non_finite: usize,
+    /// Consecutive events without progress in `t`.
+    stalled_events: usize,
+}
+
+/// Where a step ends once the events in it are handled.
+enum StepEnd<const N: usize> {
+    /// An event at the step's start was reported: the step is tried again from there.
+    Retry,
+    /// The step ends at $(t, y)$; `fired` when it stops at an event.
+    At {
+        t: f64,
+        y: SVector<f64, N>,
+        fired: bool,
+    },
+}
+
+impl<S, O, const N: usize> Dopri5Run<'_, S, O, N>
+where
+    S: OdeSystem<N> + ?Sized,
+    O: Observer<N> + ?Sized,
+{
+    /// Steps until `t_end`.
+    fn integrate(mut self) -> Result<Solution<N>, OdeError> {
+        while self.t < self.t_end {
+            let t_full = self.next_step_end()?;
+            let Some((y1, h_next)) = self.trial(t_full)? else {
+                continue;
+            };
+            let StepEnd::At { t, y, fired } = self.handle_events(t_full, y1)? else {
+                continue;
+            };
+            self.accept(t, y)?;
+            self.advance(t, y, fired, h_next);
+        }
+        Ok(Solution {
+            t: self.t,
+            y: self.y,
+            stats: self.stats,
+        })
+    }
+
+    /// Checks the step budget and the step size (capped at `h_max`, stretched to
+    /// `t_end` when close); returns the end of the trial step.
+    fn next_step_end(&mut self) -> Result<f64, OdeError> {
+        let p = self.p;
+        let (t, t_end) = (self.t, self.t_end);
+        if self.stats.accepted + self.stats.rejected >= p.max_steps {
             return Err(OdeError::TooManySteps {
                 t,
-                steps: stats.accepted + stats.rejected,
+                steps: self.stats.accepted + self.stats.rejected,
             });
         }
-        h = h.min(p.h_max);
-        if h < p.h_min || h <= 16.0 * f64::EPSILON * t.abs() {
-            return Err(OdeError::StepSizeTooSmall { t, h });
+        self.h = self.h.min(p.h_max);
+        if self.h < p.h_min || self.h <= 16.0 * f64::EPSILON * t.abs() {
+            return Err(OdeError::StepSizeTooSmall { t, h: self.h });
         }
         // As in Hairer's DOPRI5: no sliver of a last step (the last step may exceed
         // `h_max` by 1%).
-        let last = t + 1.01 * h >= t_end;
+        let last = t + 1.01 * self.h >= t_end;
         if last {
-            h = t_end - t;
+            self.h = t_end - t;
         }
-        let t_full = if last { t_end } else { t + h };
-        let y1 = stages(system, t, &y, h, &mut k, &mut stats.rhs_evals);
-        k[6] = system.rhs(t_full, &y1);
-        stats.rhs_evals += 1;
+        Ok(if last { t_end } else { t + self.h })
+    }
+
+    /// One trial step to `t_full` and its error test. Accepted: the 5th-order result
+    /// $y_1$ and the step size to try next; rejected: `None`, `h` shrunk.
+    fn trial(&mut self, t_full: f64) -> Result<Option<(SVector<f64, N>, f64)>, OdeError> {
+        let (p, t, h) = (self.p, self.t, self.h);
+        let k = &mut self.k;
+        let y1 = stages(self.system, t, &self.y, h, k, &mut self.stats.rhs_evals);
+        k[6] = self.system.rhs(t_full, &y1);
+        self.stats.rhs_evals += 1;
         let err_vec = (k[0] * E1 + k[2] * E3 + k[3] * E4 + k[4] * E5 + k[5] * E6 + k[6] * E7) * h;
-        let err = scaled_norm(&err_vec, &y, &y1, p);
+        let err = scaled_norm(&err_vec, &self.y, &y1, p);
         if !err.is_finite() {
-            non_finite += 1;
-            if non_finite > MAX_NON_FINITE_TRIALS {
+            self.non_finite += 1;
+            if self.non_finite > MAX_NON_FINITE_TRIALS {
                 return Err(OdeError::NonFinite { t: t_full });
             }
-            stats.rejected += 1;
-            rejected_last = true;
-            h *= p.fac_min;
-            continue;
+            self.stats.rejected += 1;
+            self.rejected_last = true;
+            self.h *= p.fac_min;
+            return Ok(None);
         }
-        non_finite = 0;
+        self.non_finite = 0;
         if err > 1.0 {
-            stats.rejected += 1;
-            rejected_last = true;
-            h *= p.fac_min.max(p.safety * err.powf(-0.2));
-            continue;
+            self.stats.rejected += 1;
+            self.rejected_last = true;
+            self.h *= p.fac_min.max(p.safety * err.powf(-0.2));
+            return Ok(None);
         }
         // Accepted; the next step size follows from this step's error.
-        let fac_max = if rejected_last { 1.0 } else { p.fac_max };
+        let fac_max = if self.rejected_last { 1.0 } else { p.fac_max };
         let h_next = if err == 0.0 {
             h * fac_max
         } else {
             h * fac_max.min(p.fac_min.max(p.safety * err.powf(-0.2)))
         };
-        rejected_last = false;
+        self.rejected_last = false;
+        Ok(Some((y1, h_next)))
+    }
 
-        let mut end = (t_full, y1);
-        let mut fired = false;
-        if events.detect(system, t_full, &y1)? {
-            let dense = DenseOutput::new(t, t_full, h, &y, &y1, &k);
-            if let Some((t_star, k_ev)) = locate_on_dense(system, &mut events, &dense, t, t_full)? {
-                let (t_star, y_star, kt_valid) = if p.refine_events {
-                    refine(
-                        system,
-                        &mut events,
-                        k_ev,
-                        t_star,
-                        t,
-                        &y,
-                        &k,
-                        &mut kt,
-                        t_full,
-                        &y1,
-                        &mut stats,
-                    )?
-                } else if t_star > t && t_star < t_full {
-                    kt[0] = k[0];
-                    let ys = stages(system, t, &y, t_star - t, &mut kt, &mut stats.rhs_evals);
-                    (t_star, ys, true)
-                } else {
-                    (t_star, if t_star <= t { y } else { y1 }, false)
-                };
+    /// Cuts the accepted step $(t_n, y_n) \to (t_{full}, y_1)$ at the earliest event
+    /// in it, reports the event and returns where the step ends.
+    fn handle_events(&mut self, t_full: f64, y1: SVector<f64, N>) -> Result<StepEnd<N>, OdeError> {
+        let t = self.t;
+        let mut end = StepEnd::At {
+            t: t_full,
+            y: y1,
+            fired: false,
+        };
+        if self.events.detect(self.system, t_full, &y1)? {
+            let dense = DenseOutput::new(t, t_full, self.h, &self.y, &y1, &self.k);
+            if let Some((t_star, k_ev)) =
+                locate_on_dense(self.system, &mut self.events, &dense, t, t_full)?
+            {
+                let (t_star, y_star, kt_valid) = self.root_state(t_star, k_ev, t_full, &y1)?;
                 if t_star <= t {
-                    // The root is the start of the step: report it, do not advance.
-                    stats.events += events.fire(system, observer, k_ev, t, &y)?;
-                    k[0] = system.rhs(t, &y);
-                    stats.rhs_evals += 1;
-                    stalled_events += 1;
-                    if stalled_events > MAX_EVENTS_AT_ONE_POINT {
-                        return Err(OdeError::TooManyEvents {
-                            t,
-                            count: stalled_events,
-                        });
-                    }
-                    continue;
+                    self.event_at_step_start(k_ev)?;
+                    return Ok(StepEnd::Retry);
                 }
                 if kt_valid {
-                    kt[6] = system.rhs(t_star, &y_star);
-                    stats.rhs_evals += 1;
-                    k = kt;
-                    h = t_star - t;
+                    self.kt[6] = self.system.rhs(t_star, &y_star);
+                    self.stats.rhs_evals += 1;
+                    self.k = self.kt;
+                    self.h = t_star - t;
                 }
-                stats.events += events.fire(system, observer, k_ev, t_star, &y_star)?;
-                fired = true;
-                end = (t_star, y_star);
+                self.stats.events +=
+                    self.events
+                        .fire(self.system, &mut *self.observer, k_ev, t_star, &y_star)?;
+                end = StepEnd::At {
+                    t: t_star,
+                    y: y_star,
+                    fired: true,
+                };
             } else {
-                events.accept();
+                self.events.accept();
             }
         } else {
-            events.accept();
+            self.events.accept();
         }
-        stalled_events = 0;
-        let (t_new, y_new) = end;
-        if !finite(&k[6]) {
+        self.stalled_events = 0;
+        Ok(end)
+    }
+
+    /// The event time and state from the dense-output root `t_star` (refined on the
+    /// method's steps with `refine_events`), and whether `kt` holds the stages of the
+    /// step to it.
+    fn root_state(
+        &mut self,
+        t_star: f64,
+        k_ev: usize,
+        t_full: f64,
+        y1: &SVector<f64, N>,
+    ) -> Result<(f64, SVector<f64, N>, bool), OdeError> {
+        let t = self.t;
+        if self.p.refine_events {
+            refine(
+                self.system,
+                &mut self.events,
+                k_ev,
+                t_star,
+                t,
+                &self.y,
+                &self.k,
+                &mut self.kt,
+                t_full,
+                y1,
+                &mut self.stats,
+            )
+        } else if t_star > t && t_star < t_full {
+            self.kt[0] = self.k[0];
+            let ys = stages(
+                self.system,
+                t,
+                &self.y,
+                t_star - t,
+                &mut self.kt,
+                &mut self.stats.rhs_evals,
+            );
+            Ok((t_star, ys, true))
+        } else {
+            Ok((t_star, if t_star <= t { self.y } else { *y1 }, false))
+        }
+    }
+
+    /// The root is the start of the step: reports it without advancing and evaluates
+    /// the first stage anew; fails after too many such events in a row.
+    fn event_at_step_start(&mut self, k_ev: usize) -> Result<(), OdeError> {
+        let (t, y) = (self.t, self.y);
+        self.stats.events += self
+            .events
+            .fire(self.system, &mut *self.observer, k_ev, t, &y)?;
+        self.k[0] = self.system.rhs(t, &y);
+        self.stats.rhs_evals += 1;
+        self.stalled_events += 1;
+        if self.stalled_events > MAX_EVENTS_AT_ONE_POINT {
+            return Err(OdeError::TooManyEvents {
+                t,
+                count: self.stalled_events,
+            });
+        }
+        Ok(())
+    }
+
+    /// Counts the accepted step to $(t_{new}, y_{new})$ and hands its output samples
+    /// and its dense output to the observer.
+    fn accept(&mut self, t_new: f64, y_new: SVector<f64, N>) -> Result<(), OdeError> {
+        if !finite(&self.k[6]) {
             return Err(OdeError::NonFinite { t: t_new });
         }
-        let dense = DenseOutput::new(t, t_new, h, &y, &y_new, &k);
-        stats.accepted += 1;
-        match p.dt_out {
-            Some(dt) => loop {
-                let t_out = t0 + next_out as f64 * dt;
-                let inside = t_out <= t_new || (t_new >= t_end && t_out <= t_end + 1e-9 * dt);
-                if !inside {
-                    break;
-                }
-                if t_out == t_new {
-                    observer.sample(t_out, &y_new);
-                } else {
-                    observer.sample(t_out, &dense.eval(t_out));
-                }
-                next_out += 1;
-            },
-            None => observer.sample(t_new, &y_new),
+        let dense = DenseOutput::new(self.t, t_new, self.h, &self.y, &y_new, &self.k);
+        self.stats.accepted += 1;
+        match self.p.dt_out {
+            Some(dt) => self.sample_grid(dt, &dense, t_new, &y_new),
+            None => self.observer.sample(t_new, &y_new),
         }
-        observer.accepted_step(&dense);
-        t = t_new;
-        y = y_new;
+        self.observer.accepted_step(&dense);
+        Ok(())
+    }
+
+    /// The points $t_0 + i\,\Delta t_{out}$ of the output grid in the step ending at
+    /// `t_new` (the last step also takes a point within $10^{-9}\,\Delta t_{out}$
+    /// past `t_end`).
+    fn sample_grid(
+        &mut self,
+        dt: f64,
+        dense: &DenseOutput<N>,
+        t_new: f64,
+        y_new: &SVector<f64, N>,
+    ) {
+        loop {
+            let t_out = self.t0 + self.next_out as f64 * dt;
+            let inside = t_out <= t_new || (t_new >= self.t_end && t_out <= self.t_end + 1e-9 * dt);
+            if !inside {
+                break;
+            }
+            if t_out == t_new {
+                self.observer.sample(t_out, y_new);
+            } else {
+                self.observer.sample(t_out, &dense.eval(t_out));
+            }
+            self.next_out += 1;
+        }
+    }
+
+    /// Moves to the step's end and sets up the next step's first stage and size.
+    fn advance(&mut self, t_new: f64, y_new: SVector<f64, N>, fired: bool, h_next: f64) {
+        self.t = t_new;
+        self.y = y_new;
         if fired {
             // After an event the first stage is evaluated anew (not FSAL): a model
             // whose right-hand side has a mode switched by its observer at the event
             // sees the new mode from the first stage of the next step on.
-            k[0] = system.rhs(t, &y);
-            stats.rhs_evals += 1;
+            self.k[0] = self.system.rhs(self.t, &self.y);
+            self.stats.rhs_evals += 1;
         } else {
-            k[0] = k[6];
+            self.k[0] = self.k[6];
         }
-        h = h_next;
+        self.h = h_next;
     }
-    Ok(Solution { t, y, stats })
 }
 
 /// Earliest root of the crossed switching functions on the dense output of the step
