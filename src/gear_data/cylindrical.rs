@@ -465,90 +465,123 @@ impl CylindricalPair {
         )?;
         positive("pair.face_width_mm", self.pair.face_width_mm)?;
         for (g, f) in [(&self.gear1, GEAR1_FIELDS), (&self.gear2, GEAR2_FIELDS)] {
-            teeth(f.teeth, g.teeth)?;
-            in_range(f.shift, g.profile_shift_coefficient, PROFILE_SHIFT_RANGE)?;
-            positive(f.addendum, g.addendum_coefficient)?;
-            positive(f.dedendum, g.dedendum_coefficient)?;
-            non_negative(f.tip_radius, g.rack_tip_radius_coefficient)?;
-            if let Some(c) = g.tip_chamfer_height_mm {
-                non_negative(f.chamfer, c)?;
-                if c >= g.addendum_coefficient * self.pair.module_mm {
-                    return Err(PairError::invalid(
-                        f.chamfer,
-                        c,
-                        "must be less than the addendum (addendum_coefficient * module_mm)",
-                    ));
-                }
-            }
-            match (g.protuberance_height_coefficient, g.protuberance_angle_deg) {
-                (None, None) => {}
-                (Some(h), Some(a)) => {
-                    positive(f.protuberance_height, h)?;
-                    in_range(f.protuberance_angle, a, (0.0, self.pair.pressure_angle_deg))?;
-                }
-                (Some(_), None) => {
-                    return Err(PairError::invalid(
-                        f.protuberance_angle,
-                        "missing",
-                        "is needed with protuberance_height_coefficient",
-                    ));
-                }
-                (None, Some(_)) => {
-                    return Err(PairError::invalid(
-                        f.protuberance_height,
-                        "missing",
-                        "is needed with protuberance_angle_deg",
-                    ));
-                }
-            }
-            positive(f.bore, g.bore_radius_mm)?;
-            self.validate_pitch_errors(g, &f)?;
-            if let Some(m) = &g.modification {
-                validate_modification(m, &f, self.pair.module_mm)?;
-            }
-            let rf = self.pair.module_mm
-                * (f64::from(g.teeth) / (2.0 * self.helix_angle().cos()) - g.dedendum_coefficient
-                    + g.profile_shift_coefficient);
-            if g.bore_radius_mm >= rf {
+            self.validate_gear(g, &f)?;
+        }
+        self.validate_material_and_operating()
+    }
+
+    /// One gear's fields: tooth count, rack, chamfer, protuberance, bore, pitch errors
+    /// and modification.
+    fn validate_gear(&self, g: &CylindricalGearData, f: &GearFieldNames) -> Result<(), PairError> {
+        teeth(f.teeth, g.teeth)?;
+        in_range(f.shift, g.profile_shift_coefficient, PROFILE_SHIFT_RANGE)?;
+        positive(f.addendum, g.addendum_coefficient)?;
+        positive(f.dedendum, g.dedendum_coefficient)?;
+        non_negative(f.tip_radius, g.rack_tip_radius_coefficient)?;
+        if let Some(c) = g.tip_chamfer_height_mm {
+            non_negative(f.chamfer, c)?;
+            if c >= g.addendum_coefficient * self.pair.module_mm {
                 return Err(PairError::invalid(
-                    f.bore,
-                    g.bore_radius_mm,
-                    format!("must be less than the root radius ({rf:.4} mm)"),
-                ));
-            }
-            // The gear body's fillet-foundation model (Sainsot et al. 2004) holds for
-            // 1.4 <= r_f / bore <= 7 (`crate::cylindrical::foundation`).
-            let (h_min, h_max) = BODY_H_F_RANGE;
-            let h = rf / g.bore_radius_mm;
-            if h < h_min {
-                return Err(PairError::invalid(
-                    f.bore,
-                    g.bore_radius_mm,
-                    format!(
-                        "leaves a rim thinner than the gear-body model allows: root radius / bore \
-                         = {h:.4}, below the minimum {h_min} of the fillet-foundation fit (Sainsot \
-                         et al. 2004), i.e. the bore must be at most {:.4} mm (root radius {rf:.4} \
-                         mm, rim at least {:.4} mm deep)",
-                        rf / h_min,
-                        rf - rf / h_min
-                    ),
-                ));
-            }
-            if h > h_max {
-                return Err(PairError::invalid(
-                    f.bore,
-                    g.bore_radius_mm,
-                    format!(
-                        "makes the body thicker than the gear-body model allows: root radius / \
-                         bore = {h:.4}, above the maximum {h_max} of the fillet-foundation fit \
-                         (Sainsot et al. 2004), i.e. the bore must be at least {:.4} mm (root \
-                         radius {rf:.4} mm); past it the body clamped at its bore keeps softening \
-                         (native FE) and no model here covers it",
-                        rf / h_max
-                    ),
+                    f.chamfer,
+                    c,
+                    "must be less than the addendum (addendum_coefficient * module_mm)",
                 ));
             }
         }
+        self.validate_protuberance(g, f)?;
+        positive(f.bore, g.bore_radius_mm)?;
+        self.validate_pitch_errors(g, f)?;
+        if let Some(m) = &g.modification {
+            validate_modification(m, f, self.pair.module_mm)?;
+        }
+        self.validate_bore_against_root(g, f)
+    }
+
+    /// The protuberance: height and angle given together, the angle within the
+    /// pressure angle.
+    fn validate_protuberance(
+        &self,
+        g: &CylindricalGearData,
+        f: &GearFieldNames,
+    ) -> Result<(), PairError> {
+        match (g.protuberance_height_coefficient, g.protuberance_angle_deg) {
+            (None, None) => {}
+            (Some(h), Some(a)) => {
+                positive(f.protuberance_height, h)?;
+                in_range(f.protuberance_angle, a, (0.0, self.pair.pressure_angle_deg))?;
+            }
+            (Some(_), None) => {
+                return Err(PairError::invalid(
+                    f.protuberance_angle,
+                    "missing",
+                    "is needed with protuberance_height_coefficient",
+                ));
+            }
+            (None, Some(_)) => {
+                return Err(PairError::invalid(
+                    f.protuberance_height,
+                    "missing",
+                    "is needed with protuberance_angle_deg",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The bore below the root radius $r_f = m_n (z / (2 \cos\beta) - h_f^* + x)$, with
+    /// $r_f$ / bore in the range of the fillet-foundation fit ([`BODY_H_F_RANGE`]).
+    fn validate_bore_against_root(
+        &self,
+        g: &CylindricalGearData,
+        f: &GearFieldNames,
+    ) -> Result<(), PairError> {
+        let rf = self.pair.module_mm
+            * (f64::from(g.teeth) / (2.0 * self.helix_angle().cos()) - g.dedendum_coefficient
+                + g.profile_shift_coefficient);
+        if g.bore_radius_mm >= rf {
+            return Err(PairError::invalid(
+                f.bore,
+                g.bore_radius_mm,
+                format!("must be less than the root radius ({rf:.4} mm)"),
+            ));
+        }
+        // The gear body's fillet-foundation model (Sainsot et al. 2004) holds for
+        // 1.4 <= r_f / bore <= 7 (`crate::cylindrical::foundation`).
+        let (h_min, h_max) = BODY_H_F_RANGE;
+        let h = rf / g.bore_radius_mm;
+        if h < h_min {
+            return Err(PairError::invalid(
+                f.bore,
+                g.bore_radius_mm,
+                format!(
+                    "leaves a rim thinner than the gear-body model allows: root radius / bore \
+                     = {h:.4}, below the minimum {h_min} of the fillet-foundation fit (Sainsot \
+                     et al. 2004), i.e. the bore must be at most {:.4} mm (root radius {rf:.4} \
+                     mm, rim at least {:.4} mm deep)",
+                    rf / h_min,
+                    rf - rf / h_min
+                ),
+            ));
+        }
+        if h > h_max {
+            return Err(PairError::invalid(
+                f.bore,
+                g.bore_radius_mm,
+                format!(
+                    "makes the body thicker than the gear-body model allows: root radius / \
+                     bore = {h:.4}, above the maximum {h_max} of the fillet-foundation fit \
+                     (Sainsot et al. 2004), i.e. the bore must be at least {:.4} mm (root \
+                     radius {rf:.4} mm); past it the body clamped at its bore keeps softening \
+                     (native FE) and no model here covers it",
+                    rf / h_max
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The material constants, the operating point, the lubrication and the wear.
+    fn validate_material_and_operating(&self) -> Result<(), PairError> {
         positive(
             "material.youngs_modulus_mpa",
             self.material.youngs_modulus_mpa,

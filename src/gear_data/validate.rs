@@ -94,6 +94,16 @@ pub(crate) fn teeth(field: &'static str, n: u32) -> Result<(), PairError> {
 impl GearPair {
     /// Checks every field; see the module doc.
     pub fn validate(&self) -> Result<(), PairError> {
+        self.validate_pair_table()?;
+        self.validate_teeth()?;
+        self.validate_tooth_proportions()?;
+        self.validate_radii_against_pitch()?;
+        self.validate_material_and_operating()?;
+        self.validate_dynamics()
+    }
+
+    /// The module and the pressure and shaft angles.
+    fn validate_pair_table(&self) -> Result<(), PairError> {
         positive("pair.module_mm", self.pair.module_mm)?;
         if !(self.pair.module_mm >= MODULE_RANGE_MM.0 && self.pair.module_mm <= MODULE_RANGE_MM.1) {
             return Err(PairError::invalid(
@@ -116,7 +126,13 @@ impl GearPair {
             self.pair.shaft_angle_deg,
             SHAFT_ANGLE_RANGE_DEG,
         )?;
+        Ok(())
+    }
 
+    /// The tooth counts: each at least [`MIN_TEETH`], the shaper 1 to
+    /// [`MAX_SHAPER_EXCESS_TEETH`] teeth over the pinion and below [`max_shaper_teeth`], the
+    /// face gear over the shaper.
+    fn validate_teeth(&self) -> Result<(), PairError> {
         teeth("pinion.teeth", self.pinion.teeth)?;
         teeth("shaper.teeth", self.shaper.teeth)?;
         teeth("face_gear.teeth", self.face_gear.teeth)?;
@@ -164,7 +180,12 @@ impl GearPair {
                 format!("must exceed shaper.teeth ({})", self.shaper.teeth),
             ));
         }
+        Ok(())
+    }
 
+    /// Addendum, dedendum and tip radius coefficients, the pinion face width and the
+    /// face-gear radii (positive, outer over inner).
+    fn validate_tooth_proportions(&self) -> Result<(), PairError> {
         positive(
             "pinion.addendum_coefficient",
             self.pinion.addendum_coefficient,
@@ -215,7 +236,12 @@ impl GearPair {
                 ),
             ));
         }
+        Ok(())
+    }
 
+    /// The face-gear radii on both sides of the pitch radius $r_{p2} = m N_2 / 2$ and the
+    /// pinion face width covering the face-gear face width.
+    fn validate_radii_against_pitch(&self) -> Result<(), PairError> {
         let rp2 = self.module() * f64::from(self.face_gear.teeth) / 2.0;
         if self.face_gear.inner_radius_mm >= rp2 {
             return Err(PairError::invalid(
@@ -251,7 +277,11 @@ impl GearPair {
                 ));
             }
         }
+        Ok(())
+    }
 
+    /// The material constants, the operating point and the wear coefficient.
+    fn validate_material_and_operating(&self) -> Result<(), PairError> {
         positive(
             "material.youngs_modulus_mpa",
             self.material.youngs_modulus_mpa,
@@ -270,7 +300,7 @@ impl GearPair {
             "wear.wear_coefficient_m2_per_n",
             self.wear.wear_coefficient_m2_per_n,
         )?;
-        self.validate_dynamics()
+        Ok(())
     }
 
     fn validate_dynamics(&self) -> Result<(), PairError> {
