@@ -375,18 +375,7 @@ pub fn run_tca_with_deviation(
     options: &TcaOptions,
     deviation: &dyn FlankDeviation,
 ) -> Result<TcaResult, TcaError> {
-    if options.positions < 2 {
-        return Err(TcaError::InvalidOption {
-            field: "positions",
-            reason: format!("at least 2 positions are needed, got {}", options.positions),
-        });
-    }
-    if !(options.approach > 0.0 && options.approach.is_finite()) {
-        return Err(TcaError::InvalidOption {
-            field: "approach",
-            reason: format!("must be positive, got {}", options.approach),
-        });
-    }
+    check_options(options)?;
     let side = options.side;
     let pinion_new = drive.pinion_involute_surface(side);
     let face_gear_new = drive.face_gear_involute(side);
@@ -404,23 +393,64 @@ pub fn run_tca_with_deviation(
         tooth: 0,
         side,
     };
+    let new_surfaces = ContactSurfaces {
+        pinion: &pinion_new,
+        face_gear: &face_gear_new,
+    };
     let surfaces = if deviation.is_zero() {
-        ContactSurfaces {
-            pinion: &pinion_new,
-            face_gear: &face_gear_new,
-        }
+        new_surfaces
     } else {
         ContactSurfaces {
             pinion: &pinion_worn,
             face_gear: &face_gear_worn,
         }
     };
+    let centre = pitch_point_contact(drive, options, &new_surfaces, &surfaces)?;
+    let tracker = Tracker {
+        drive,
+        placement: MeshPlacement::new(drive, &options.misalignment),
+        surfaces,
+        regular_sign: face_gear_area_density(&centre).signum(),
+        jump_floor: if deviation.is_zero() {
+            0.0
+        } else {
+            WORN_JUMP_FLOOR
+        },
+    };
+    trace_path(&tracker, options, &centre, !deviation.is_zero())
+}
+
+/// Rejects fewer than 2 positions and a non-positive approach.
+fn check_options(options: &TcaOptions) -> Result<(), TcaError> {
+    if options.positions < 2 {
+        return Err(TcaError::InvalidOption {
+            field: "positions",
+            reason: format!("at least 2 positions are needed, got {}", options.positions),
+        });
+    }
+    if !(options.approach > 0.0 && options.approach.is_finite()) {
+        return Err(TcaError::InvalidOption {
+            field: "approach",
+            reason: format!("must be positive, got {}", options.approach),
+        });
+    }
+    Ok(())
+}
+
+/// The contact at the pitch-point position $\phi_1^p$, solved from the pitch-point
+/// guess on the aligned drive with new flanks, then by homotopy (misalignment scaled
+/// 0, 1/4, ..., 1) on the misaligned drive with `surfaces`.
+fn pitch_point_contact(
+    drive: &FaceGearDrive,
+    options: &TcaOptions,
+    new_surfaces: &ContactSurfaces,
+    surfaces: &ContactSurfaces,
+) -> Result<ContactSolution, TcaError> {
+    let side = options.side;
     let (n1, n2) = (
         f64::from(drive.pinion.teeth),
         f64::from(drive.pair.face_gear.teeth),
     );
-    let pitch = 2.0 * PI / n1;
-    let ratio = n1 / n2;
     let phi1_p = -side.sign() * PI / (2.0 * n1);
     let phi2_p = -side.sign() * PI / (2.0 * n2);
     let u_p = drive.shaper.pitch_radius * drive.motion.meshing_ratio();
@@ -437,55 +467,23 @@ pub fn run_tca_with_deviation(
             .roll_angle_at_radius(drive.shaper.pitch_radius),
         phi2_p,
     ]);
-    // Homotopy from the aligned drive with new flanks to the misaligned one.
-    let new_surfaces = ContactSurfaces {
-        pinion: &pinion_new,
-        face_gear: &face_gear_new,
-    };
     let mut pitch_solution = None;
     for k in 0..=4 {
         let pl = MeshPlacement::new(drive, &options.misalignment.scaled(f64::from(k) / 4.0));
-        let surf = if k == 0 { &new_surfaces } else { &surfaces };
+        let surf = if k == 0 { new_surfaces } else { surfaces };
         let sol = solve_contact(&pl, surf, phi1_p, &guess)?;
         guess = sol.params;
         pitch_solution = Some(sol);
     }
-    let centre = pitch_solution.ok_or(TcaError::NoPath {
+    pitch_solution.ok_or(TcaError::NoPath {
         reason: "no pitch-point contact".into(),
-    })?;
-    let tracker = Tracker {
-        drive,
-        placement: MeshPlacement::new(drive, &options.misalignment),
-        surfaces,
-        regular_sign: face_gear_area_density(&centre).signum(),
-        jump_floor: if deviation.is_zero() {
-            0.0
-        } else {
-            WORN_JUMP_FLOOR
-        },
-    };
-    if let Some(limit) = tracker.profile_limit(&centre) {
-        return Err(TcaError::NoPath {
-            reason: format!(
-                "at the pitch-point position the contact lies off the active profile ({}): \
-                 the misalignment is too large",
-                limit.name()
-            ),
-        });
-    }
-    let worn = !deviation.is_zero();
-    let (phi1_start, start_limit, start_solution) = tracker.find_end(&centre, -1.0, pitch, worn)?;
-    let (phi1_end, end_limit, end_solution) = tracker.find_end(&centre, 1.0, pitch, worn)?;
-    // At a worn-zone edge the solve fails just beyond the end, and may fail at the end
-    // itself from another predictor: the end's own solution is kept for that position.
-    let edge_solution = |phi: f64| {
-        [start_solution, end_solution]
-            .into_iter()
-            .flatten()
-            .find(|s| s.phi1 == phi)
-    };
+    })
+}
 
-    let load = ContactLoad {
+/// The load of every position: the pair's speed and material, the options' torque
+/// (else the pair's) and approach.
+fn contact_load(drive: &FaceGearDrive, options: &TcaOptions, ratio: f64) -> ContactLoad {
+    ContactLoad {
         pinion_speed: drive.pair.pinion_speed(),
         ratio,
         torque: options.torque.unwrap_or(drive.pair.pinion_torque()),
@@ -497,36 +495,43 @@ pub fn run_tca_with_deviation(
             contact_modulus(&m, &m)
         },
         approach: options.approach,
-    };
+    }
+}
+
+/// From the pitch-point contact `centre`: both ends of the path, the positions
+/// between them, their TE and the mesh cycle's TE.
+fn trace_path(
+    tracker: &Tracker,
+    options: &TcaOptions,
+    centre: &ContactSolution,
+    worn: bool,
+) -> Result<TcaResult, TcaError> {
+    let drive = tracker.drive;
+    let (n1, n2) = (
+        f64::from(drive.pinion.teeth),
+        f64::from(drive.pair.face_gear.teeth),
+    );
+    let pitch = 2.0 * PI / n1;
+    let ratio = n1 / n2;
+    if let Some(limit) = tracker.profile_limit(centre) {
+        return Err(TcaError::NoPath {
+            reason: format!(
+                "at the pitch-point position the contact lies off the active profile ({}): \
+                 the misalignment is too large",
+                limit.name()
+            ),
+        });
+    }
+    let start = tracker.find_end(centre, -1.0, pitch, worn)?;
+    let end = tracker.find_end(centre, 1.0, pitch, worn)?;
+    let (phi1_start, phi1_end) = (start.0, end.0);
+    let load = contact_load(drive, options, ratio);
     // Positions from the start, continued from the solution nearest to it.
     let n = options.positions;
     let phis: Vec<f64> = (0..n)
         .map(|i| phi1_start + (phi1_end - phi1_start) * i as f64 / (n - 1) as f64)
         .collect();
-    let mut start_guess = centre;
-    let mut rate = None;
-    while start_guess.phi1 - phi1_start > pitch / 16.0 {
-        (start_guess, rate) =
-            tracker.advance(&start_guess, rate, start_guess.phi1 - pitch / 16.0)?;
-    }
-    // The rate is dx/dphi1, valid in either direction.
-    let mut previous = start_guess;
-    let mut positions = Vec::with_capacity(n);
-    for &phi in &phis {
-        let (sol, r) = match (tracker.advance(&previous, rate, phi), edge_solution(phi)) {
-            (Ok(step), _) => step,
-            (Err(_), Some(edge)) => (edge, rate),
-            (Err(e), None) => return Err(e),
-        };
-        rate = r;
-        previous = sol;
-        let te = (sol.phi2() - centre.phi2()) - ratio * (phi - centre.phi1);
-        positions.push(TcaPosition {
-            state: contact_state(&tracker.placement, &sol, &load)?,
-            transmission_error: te,
-            edge: tracker.edge(&sol),
-        });
-    }
+    let positions = tracker.positions(centre, &phis, [start.2, end.2], pitch, &load)?;
     let cycle_te = mesh_cycle_te(&phis, &positions, centre.phi1, pitch);
     let edge_contact = positions.iter().any(|p| p.edge.is_some());
     Ok(TcaResult {
@@ -534,12 +539,56 @@ pub fn run_tca_with_deviation(
         positions,
         phi1_start,
         phi1_end,
-        start_limit,
-        end_limit,
+        start_limit: start.1,
+        end_limit: end.1,
         contact_ratio: (phi1_end - phi1_start) / pitch,
         cycle_te,
         edge_contact,
     })
+}
+
+impl Tracker<'_> {
+    /// The contact state, TE and edge contact at each angle of `phis` (ascending from
+    /// the path's start), continued from `centre` after stepping back to the start.
+    /// At a worn-zone edge the solve fails just beyond the end, and may fail at the end
+    /// itself from another predictor: the end's own solution (`edge_solutions`, from
+    /// [`Tracker::find_end`]) is kept for that position.
+    fn positions(
+        &self,
+        centre: &ContactSolution,
+        phis: &[f64],
+        edge_solutions: [Option<ContactSolution>; 2],
+        pitch: f64,
+        load: &ContactLoad,
+    ) -> Result<Vec<TcaPosition>, TcaError> {
+        let edge_solution = |phi: f64| edge_solutions.into_iter().flatten().find(|s| s.phi1 == phi);
+        let phi1_start = phis[0];
+        let mut start_guess = *centre;
+        let mut rate = None;
+        while start_guess.phi1 - phi1_start > pitch / 16.0 {
+            (start_guess, rate) =
+                self.advance(&start_guess, rate, start_guess.phi1 - pitch / 16.0)?;
+        }
+        // The rate is dx/dphi1, valid in either direction.
+        let mut previous = start_guess;
+        let mut positions = Vec::with_capacity(phis.len());
+        for &phi in phis {
+            let (sol, r) = match (self.advance(&previous, rate, phi), edge_solution(phi)) {
+                (Ok(step), _) => step,
+                (Err(_), Some(edge)) => (edge, rate),
+                (Err(e), None) => return Err(e),
+            };
+            rate = r;
+            previous = sol;
+            let te = (sol.phi2() - centre.phi2()) - load.ratio * (phi - centre.phi1);
+            positions.push(TcaPosition {
+                state: contact_state(&self.placement, &sol, load)?,
+                transmission_error: te,
+                edge: self.edge(&sol),
+            });
+        }
+        Ok(positions)
+    }
 }
 
 /// TE over one mesh cycle centred on the pitch position: the largest of the pairs'
