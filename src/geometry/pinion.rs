@@ -241,159 +241,28 @@ impl PinionProfile {
     /// $\theta_o + \operatorname{inv}\alpha_r = \theta_{o,pr} + \operatorname{inv}\alpha_{pr,r}$
     /// ($\cos\alpha_r = r_b/r$), found by Brent's method.
     pub fn generate(g: &RackGeneratedGear) -> Result<Self, GeometryError> {
-        let (module, teeth, alpha) = (g.module, g.teeth, g.pressure_angle);
-        let rp = module * f64::from(teeth) / 2.0;
-        let rb = rp * alpha.cos();
-        let ra = rp + g.addendum;
-        let h = g.dedendum;
-        let rf = rp - h + g.shift;
-        let rho = g.rack_tip_radius;
-        let theta_o = PI / (2.0 * f64::from(teeth)) - inv(alpha) - g.shift * alpha.tan() / rp;
-        if rf <= 0.0 {
-            return Err(GeometryError::Proportions {
-                field: g.fields.dedendum,
-                reason: format!("the root radius {rf} mm is not positive"),
-            });
-        }
-        let yc = h - rho - g.shift;
-        // The flank the tip round meets: the main flank or the protuberance flank.
-        let y_tip = h - g.shift;
-        let w_main = |y: f64| PI * module / 4.0 - (y + g.shift) * alpha.tan();
-        let (alpha_f, y_p) = match g.protuberance {
-            Some(p) => (p.angle, y_tip - p.height),
-            None => (alpha, y_tip),
-        };
-        let w_flank = |y: f64| w_main(y_p) - (y - y_p) * alpha_f.tan();
-        if let Some(p) = g.protuberance
-            && !(p.angle > 0.0 && p.angle < alpha && p.height > 0.0 && p.height < h)
-        {
-            return Err(GeometryError::Proportions {
-                field: g.fields.protuberance,
-                reason: format!(
-                    "the protuberance needs 0 < angle < the pressure angle and 0 < height < \
-                     the rack addendum, got {:.4} deg and {:.4} mm",
-                    p.angle.to_degrees(),
-                    p.height
-                ),
-            });
-        }
-        let xc = w_flank(yc) - rho / alpha_f.cos();
-        if h < rho || xc < 0.0 {
-            return Err(GeometryError::Proportions {
-                field: g.fields.tip_radius,
-                reason: format!(
-                    "the rack cutter's tip round (radius {rho} mm) does not fit its tooth \
-                     (centre at x = {xc:.4} mm, y = {yc:.4} mm): the two rounds overlap"
-                ),
-            });
-        }
-        if yc <= 0.0 {
-            return Err(GeometryError::Proportions {
-                field: g.fields.shift,
-                reason: format!(
-                    "the rack's tip round centre lies {:.4} mm outside the rolling line: \
-                     the profile shift is too large for the rack-generated fillet",
-                    -yc
-                ),
-            });
-        }
-        let phi_junction = (yc / alpha_f.tan() - xc) / rp;
-        let phi_root = -xc / rp;
-        let mut fillet = RackFilletCurve {
-            pitch_radius: rp,
-            tip_radius: rho,
-            centre_x: xc,
-            centre_y: yc,
-            side: Side::PlusX,
-            phi_range: (phi_junction, phi_root),
-            sign_plus: 1.0,
-        };
-        // Orientation: the normal out of the pinion points from the cutter's round
-        // centre toward the generated point reversed, -R(-phi) D/|D|.
-        let phi_mid = 0.5 * (phi_junction + phi_root);
-        let cp = fillet.eval_plus(phi_mid);
-        let d = Vector2::new(xc + rp * phi_mid, yc);
-        let (s, c) = (-phi_mid).sin_cos();
-        let out = -(Matrix2::new(c, -s, s, c) * d.normalize());
-        fillet.sign_plus = perp(&cp.d1).dot(&out).signum();
-        // The end of the rack's straight flank, at depth y_f below the pitch line,
-        // meets the pinion on the line of action at y_f / sin(alpha) from the pitch
-        // point, i.e. at the roll length r_p sin(alpha) - y_f / sin(alpha) from the
-        // interference point: not positive means the rack undercuts the pinion.
-        let flank_end_depth = yc + rho * alpha_f.sin();
-        let roll_length = rp * alpha_f.sin() - flank_end_depth / alpha_f.sin();
-        if roll_length <= 1e-9 * rb {
-            return Err(GeometryError::Proportions {
-                field: g.fields.teeth,
-                reason: format!(
-                    "the rack cutter undercuts the pinion: its straight flank ends \
-                     {flank_end_depth:.4} mm below the pitch line, beyond the interference \
-                     limit r_p sin^2(alpha) = {:.4} mm",
-                    rp * alpha_f.sin().powi(2)
-                ),
-            });
-        }
+        let rack = RackTooth::new(g)?;
+        let fillet = rack.fillet();
+        let (flank_end_depth, roll_length) = rack.roll_length_to_flank_end(g)?;
         let (theta_form, protuberance) = match g.protuberance {
-            None => (roll_length / rb, None),
+            None => (roll_length / rack.rb, None),
             Some(p) => {
-                let fail = |reason: String| GeometryError::Proportions {
-                    field: g.fields.protuberance,
-                    reason,
-                };
-                if flank_end_depth < y_p {
-                    return Err(fail(format!(
-                        "the tip round ends {:.4} mm above the protuberance's start",
-                        y_p - flank_end_depth
-                    )));
-                }
-                let rb_pr = rp * p.angle.cos();
-                let theta_o_pr = w_flank(0.0) / rp - inv(p.angle);
-                let start = roll_length / rb_pr;
-                let space = |r: f64, rbase: f64, to: f64| to + inv((rbase / r).min(1.0).acos());
-                let gap = |r: f64| space(r, rb, theta_o) - space(r, rb_pr, theta_o_pr);
-                let r_lo = (rb_pr * (1.0 + start * start).sqrt()).max(rb);
-                if !(gap(r_lo) < 0.0 && gap(ra) > 0.0) {
-                    return Err(fail(
-                        "the protuberance flank's involute does not cross the working \
-                         involute above its junction with the fillet: the tip round would \
-                         meet the working involute directly, which this model does not \
-                         generate (raise the protuberance height or lower the tip radius)"
-                            .into(),
-                    ));
-                }
-                let r_x =
-                    crate::math::brent("protuberance involute crossing", gap, r_lo, ra, 1e-13)?;
-                let theta_form = ((r_x / rb).powi(2) - 1.0).sqrt();
-                // The main flank reaches down to y_p: it generates the involute down to
-                // the roll length r_p sin(alpha) - y_p / sin(alpha).
-                let main_end = (rp * alpha.sin() - y_p / alpha.sin()) / rb;
-                if theta_form < main_end - 1e-9 {
-                    return Err(fail(format!(
-                        "the involutes cross at r = {r_x:.4} mm, below the end of the main \
-                         flank's involute"
-                    )));
-                }
-                (
-                    theta_form,
-                    Some(InvoluteCurve {
-                        base_radius: rb_pr,
-                        theta_o: theta_o_pr,
-                        side: Side::PlusX,
-                        theta_range: (start, ((r_x / rb_pr).powi(2) - 1.0).sqrt()),
-                    }),
-                )
+                let (theta_form, involute) =
+                    rack.protuberance_involute(g, p, flank_end_depth, roll_length)?;
+                (theta_form, Some(involute))
             }
         };
+        let (teeth, rb, ra) = (g.teeth, rack.rb, rack.ra);
         let theta_tip = ((ra / rb).powi(2) - 1.0).sqrt();
         let profile = Self {
             teeth,
-            module,
-            pressure_angle: alpha,
-            pitch_radius: rp,
+            module: g.module,
+            pressure_angle: g.pressure_angle,
+            pitch_radius: rack.rp,
             base_radius: rb,
             tip_radius: ra,
-            root_radius: rf,
-            theta_o,
+            root_radius: rack.rf,
+            theta_o: rack.theta_o,
             theta_form,
             theta_tip,
             protuberance,
@@ -462,6 +331,236 @@ impl PinionProfile {
         out.push(PinionSegment::Involute(self.involute(side)));
         out.push(PinionSegment::TipLand(mirror_arc(land_plus, side)));
         out
+    }
+}
+
+/// The gear's circles and the rack cutter's tooth in the rack frame (see
+/// [`PinionProfile::generate`]): the tip round's centre $(x_c, y_c)$ and the flank it
+/// meets (the main flank, or the protuberance flank below $y_p$).
+struct RackTooth {
+    module: f64,
+    alpha: f64,
+    shift: f64,
+    /// Pitch, base, tip and root radii.
+    rp: f64,
+    rb: f64,
+    ra: f64,
+    rf: f64,
+    /// The rack's addendum $h_{fP}$ and tip round radius $\rho$.
+    h: f64,
+    rho: f64,
+    /// Space half-angle of the working involute on the base circle.
+    theta_o: f64,
+    /// Pressure angle of the flank the round meets, and where that flank starts.
+    alpha_f: f64,
+    y_p: f64,
+    /// The round's centre.
+    xc: f64,
+    yc: f64,
+}
+
+impl RackTooth {
+    /// The rack's tooth of `g`; fails if the root radius is not positive, the
+    /// protuberance out of range, the tip round does not fit or the shift puts its
+    /// centre outside the rolling line.
+    fn new(g: &RackGeneratedGear) -> Result<Self, GeometryError> {
+        let (module, teeth, alpha) = (g.module, g.teeth, g.pressure_angle);
+        let rp = module * f64::from(teeth) / 2.0;
+        let rb = rp * alpha.cos();
+        let ra = rp + g.addendum;
+        let h = g.dedendum;
+        let rf = rp - h + g.shift;
+        let rho = g.rack_tip_radius;
+        let theta_o = PI / (2.0 * f64::from(teeth)) - inv(alpha) - g.shift * alpha.tan() / rp;
+        if rf <= 0.0 {
+            return Err(GeometryError::Proportions {
+                field: g.fields.dedendum,
+                reason: format!("the root radius {rf} mm is not positive"),
+            });
+        }
+        let yc = h - rho - g.shift;
+        // The flank the tip round meets: the main flank or the protuberance flank.
+        let y_tip = h - g.shift;
+        let (alpha_f, y_p) = match g.protuberance {
+            Some(p) => (p.angle, y_tip - p.height),
+            None => (alpha, y_tip),
+        };
+        if let Some(p) = g.protuberance
+            && !(p.angle > 0.0 && p.angle < alpha && p.height > 0.0 && p.height < h)
+        {
+            return Err(GeometryError::Proportions {
+                field: g.fields.protuberance,
+                reason: format!(
+                    "the protuberance needs 0 < angle < the pressure angle and 0 < height < \
+                     the rack addendum, got {:.4} deg and {:.4} mm",
+                    p.angle.to_degrees(),
+                    p.height
+                ),
+            });
+        }
+        let mut rack = Self {
+            module,
+            alpha,
+            shift: g.shift,
+            rp,
+            rb,
+            ra,
+            rf,
+            h,
+            rho,
+            theta_o,
+            alpha_f,
+            y_p,
+            xc: 0.0,
+            yc,
+        };
+        rack.xc = rack.w_flank(yc) - rho / alpha_f.cos();
+        rack.check_tip_round(g)?;
+        Ok(rack)
+    }
+
+    /// The tip round fits the rack tooth and its centre lies inside the rolling line.
+    fn check_tip_round(&self, g: &RackGeneratedGear) -> Result<(), GeometryError> {
+        let (h, rho, xc, yc) = (self.h, self.rho, self.xc, self.yc);
+        if h < rho || xc < 0.0 {
+            return Err(GeometryError::Proportions {
+                field: g.fields.tip_radius,
+                reason: format!(
+                    "the rack cutter's tip round (radius {rho} mm) does not fit its tooth \
+                     (centre at x = {xc:.4} mm, y = {yc:.4} mm): the two rounds overlap"
+                ),
+            });
+        }
+        if yc <= 0.0 {
+            return Err(GeometryError::Proportions {
+                field: g.fields.shift,
+                reason: format!(
+                    "the rack's tip round centre lies {:.4} mm outside the rolling line: \
+                     the profile shift is too large for the rack-generated fillet",
+                    -yc
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// Half width of the main flank at depth $y$, $w(y) = \pi m/4 - (y + x m)\tan\alpha_0$.
+    fn w_main(&self, y: f64) -> f64 {
+        PI * self.module / 4.0 - (y + self.shift) * self.alpha.tan()
+    }
+
+    /// Half width of the flank the round meets, $w(y_p) - (y - y_p)\tan\alpha_f$.
+    fn w_flank(&self, y: f64) -> f64 {
+        self.w_main(self.y_p) - (y - self.y_p) * self.alpha_f.tan()
+    }
+
+    /// The `PlusX` fillet generated by the tip round, oriented so that its normal
+    /// points out of the pinion.
+    fn fillet(&self) -> RackFilletCurve {
+        let (rp, xc, yc) = (self.rp, self.xc, self.yc);
+        let phi_junction = (yc / self.alpha_f.tan() - xc) / rp;
+        let phi_root = -xc / rp;
+        let mut fillet = RackFilletCurve {
+            pitch_radius: rp,
+            tip_radius: self.rho,
+            centre_x: xc,
+            centre_y: yc,
+            side: Side::PlusX,
+            phi_range: (phi_junction, phi_root),
+            sign_plus: 1.0,
+        };
+        // Orientation: the normal out of the pinion points from the cutter's round
+        // centre toward the generated point reversed, -R(-phi) D/|D|.
+        let phi_mid = 0.5 * (phi_junction + phi_root);
+        let cp = fillet.eval_plus(phi_mid);
+        let d = Vector2::new(xc + rp * phi_mid, yc);
+        let (s, c) = (-phi_mid).sin_cos();
+        let out = -(Matrix2::new(c, -s, s, c) * d.normalize());
+        fillet.sign_plus = perp(&cp.d1).dot(&out).signum();
+        fillet
+    }
+
+    /// The depth of the end of the rack's straight flank and its roll length from the
+    /// interference point; fails if the rack undercuts the pinion.
+    ///
+    /// The end of the rack's straight flank, at depth y_f below the pitch line,
+    /// meets the pinion on the line of action at y_f / sin(alpha) from the pitch
+    /// point, i.e. at the roll length r_p sin(alpha) - y_f / sin(alpha) from the
+    /// interference point: not positive means the rack undercuts the pinion.
+    fn roll_length_to_flank_end(&self, g: &RackGeneratedGear) -> Result<(f64, f64), GeometryError> {
+        let (rp, alpha_f) = (self.rp, self.alpha_f);
+        let flank_end_depth = self.yc + self.rho * alpha_f.sin();
+        let roll_length = rp * alpha_f.sin() - flank_end_depth / alpha_f.sin();
+        if roll_length <= 1e-9 * self.rb {
+            return Err(GeometryError::Proportions {
+                field: g.fields.teeth,
+                reason: format!(
+                    "the rack cutter undercuts the pinion: its straight flank ends \
+                     {flank_end_depth:.4} mm below the pitch line, beyond the interference \
+                     limit r_p sin^2(alpha) = {:.4} mm",
+                    rp * alpha_f.sin().powi(2)
+                ),
+            });
+        }
+        Ok((flank_end_depth, roll_length))
+    }
+
+    /// The form roll angle of the working involute (where it crosses the involute of
+    /// the protuberance flank, by Brent's method) and the protuberance involute from
+    /// the fillet to that crossing.
+    fn protuberance_involute(
+        &self,
+        g: &RackGeneratedGear,
+        p: RackProtuberance,
+        flank_end_depth: f64,
+        roll_length: f64,
+    ) -> Result<(f64, InvoluteCurve), GeometryError> {
+        let (rp, rb, ra, y_p, alpha) = (self.rp, self.rb, self.ra, self.y_p, self.alpha);
+        let fail = |reason: String| GeometryError::Proportions {
+            field: g.fields.protuberance,
+            reason,
+        };
+        if flank_end_depth < y_p {
+            return Err(fail(format!(
+                "the tip round ends {:.4} mm above the protuberance's start",
+                y_p - flank_end_depth
+            )));
+        }
+        let rb_pr = rp * p.angle.cos();
+        let theta_o_pr = self.w_flank(0.0) / rp - inv(p.angle);
+        let start = roll_length / rb_pr;
+        let space = |r: f64, rbase: f64, to: f64| to + inv((rbase / r).min(1.0).acos());
+        let gap = |r: f64| space(r, rb, self.theta_o) - space(r, rb_pr, theta_o_pr);
+        let r_lo = (rb_pr * (1.0 + start * start).sqrt()).max(rb);
+        if !(gap(r_lo) < 0.0 && gap(ra) > 0.0) {
+            return Err(fail(
+                "the protuberance flank's involute does not cross the working \
+                 involute above its junction with the fillet: the tip round would \
+                 meet the working involute directly, which this model does not \
+                 generate (raise the protuberance height or lower the tip radius)"
+                    .into(),
+            ));
+        }
+        let r_x = crate::math::brent("protuberance involute crossing", gap, r_lo, ra, 1e-13)?;
+        let theta_form = ((r_x / rb).powi(2) - 1.0).sqrt();
+        // The main flank reaches down to y_p: it generates the involute down to
+        // the roll length r_p sin(alpha) - y_p / sin(alpha).
+        let main_end = (rp * alpha.sin() - y_p / alpha.sin()) / rb;
+        if theta_form < main_end - 1e-9 {
+            return Err(fail(format!(
+                "the involutes cross at r = {r_x:.4} mm, below the end of the main \
+                 flank's involute"
+            )));
+        }
+        Ok((
+            theta_form,
+            InvoluteCurve {
+                base_radius: rb_pr,
+                theta_o: theta_o_pr,
+                side: Side::PlusX,
+                theta_range: (start, ((r_x / rb_pr).powi(2) - 1.0).sqrt()),
+            },
+        ))
     }
 }
 
