@@ -197,52 +197,91 @@ pub(crate) fn inverse_bilinear(c: &[Vector2<f64>; 4], x: &Vector2<f64>) -> Optio
     None
 }
 
-/// Builds the grid of the position $(\phi_1, \phi_2)$.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn position_grid(
-    g: &ContactGeometry<'_>,
-    faces: &PinionFaceIndex,
-    placement: &MeshPlacement,
-    path: &PathTable,
-    spacing: &GridSpacing,
-    phi1: f64,
-    phi2: f64,
-    observed_only: bool,
-    pitch: f64,
-    margin: f64,
-) -> PositionGrid {
-    let mut bands = Vec::new();
-    let mut teeth: Vec<(i32, f64)> = g
-        .pinion_surfaces
-        .angle
-        .iter()
-        .map(|(t, a)| (*t, *a))
-        .collect();
-    teeth.sort_by_key(|t| t.0);
-    let observed = g.pinion.teeth.get(g.pinion.teeth.len() / 2).copied();
-    let base = &g.pinion_surfaces.base;
-    let ((_, _), (t_lo, t_hi)) = base.parameter_range();
-    let (t_lo, t_hi) = (t_lo.min(t_hi), t_lo.max(t_hi));
-    let pf = &g.pinion_flanks;
-    for (tooth, alpha) in teeth {
-        if observed_only && Some(tooth) != observed {
-            continue;
+/// What the grids of every position share: the contact geometry and its pinion face
+/// index, the placement, the reference path, the spacing and which pairs to grid.
+pub(crate) struct GridSetup<'a> {
+    pub(crate) geometry: &'a ContactGeometry<'a>,
+    pub(crate) faces: &'a PinionFaceIndex,
+    pub(crate) placement: &'a MeshPlacement,
+    pub(crate) path: &'a PathTable,
+    pub(crate) spacing: &'a GridSpacing,
+    /// Only the observed pinion tooth (the middle one of the mesh).
+    pub(crate) observed_only: bool,
+    /// The pinion's angular pitch (rad).
+    pub(crate) pitch: f64,
+    /// How far (in pitches) past the ends of the path a pair's phase may lie.
+    pub(crate) margin: f64,
+}
+
+/// One cell of a grid: band, column, row and the row's roll angle.
+type Cell = (usize, usize, i32, f64);
+
+impl GridSetup<'_> {
+    /// Builds the grid of the position $(\phi_1, \phi_2)$.
+    pub(crate) fn position_grid(&self, phi1: f64, phi2: f64) -> PositionGrid {
+        let bands = self.bands(phi1);
+        let cells = self.cells(&bands);
+        let points: Vec<GridPoint> = cells
+            .par_iter()
+            .filter_map(|&cell| self.grid_point(&bands, cell, phi1, phi2))
+            .collect();
+        PositionGrid {
+            phi1,
+            phi2,
+            bands,
+            points,
         }
-        let phase = phi1 + alpha;
+    }
+
+    /// The bands of the pinion teeth (all, or the observed one) whose phase at
+    /// $\phi_1$ lies on the path or within the margin past its ends.
+    fn bands(&self, phi1: f64) -> Vec<Band> {
+        let g = self.geometry;
+        let mut bands = Vec::new();
+        let mut teeth: Vec<(i32, f64)> = g
+            .pinion_surfaces
+            .angle
+            .iter()
+            .map(|(t, a)| (*t, *a))
+            .collect();
+        teeth.sort_by_key(|t| t.0);
+        let observed = g.pinion.teeth.get(g.pinion.teeth.len() / 2).copied();
+        let ((_, _), (t_lo, t_hi)) = g.pinion_surfaces.base.parameter_range();
+        let t_range = (t_lo.min(t_hi), t_lo.max(t_hi));
+        for (tooth, alpha) in teeth {
+            if self.observed_only && Some(tooth) != observed {
+                continue;
+            }
+            if let Some(band) = self.band(tooth, phi1 + alpha, t_range) {
+                bands.push(band);
+            }
+        }
+        bands
+    }
+
+    /// The band of pinion tooth `tooth` at phase `phase` (up to whole turns), its
+    /// rows within the roll angles `(t_lo, t_hi)`; `None` off the path or where the
+    /// tooth has no flank or surface point.
+    fn band(&self, tooth: i32, phase: f64, (t_lo, t_hi): (f64, f64)) -> Option<Band> {
+        let (g, path, spacing) = (self.geometry, self.path, self.spacing);
+        let base = &g.pinion_surfaces.base;
         // The tooth's angle is known up to whole turns: take the turn nearest the path.
         let phase = nearest_turn(phase, path.start(), path.end(), std::f64::consts::TAU);
-        if phase < path.start() - margin * pitch || phase > path.end() + margin * pitch {
-            continue;
+        if phase < path.start() - self.margin * self.pitch
+            || phase > path.end() + self.margin * self.pitch
+        {
+            return None;
         }
         let (t_line, z_c, slope) = path.contact_line(phase);
         let t_c = t_line.clamp(t_lo, t_hi);
-        let Some(flank) = pf.nodes.iter().find(|n| n.tooth == tooth).map(|n| n.flank) else {
-            continue;
-        };
+        let flank = g
+            .pinion_flanks
+            .nodes
+            .iter()
+            .find(|n| n.tooth == tooth)
+            .map(|n| n.flank)?;
         let surface = |u: f64, t: f64| base.derivatives(u, t).ok();
-        let Some(d0) = surface(spacing.u_first, t_c) else {
-            continue;
-        };
+        let d0 = surface(spacing.u_first, t_c)?;
         let arc_per_rad = d0.r_v.norm();
         let column_centre: Vec<i32> = (0..spacing.columns)
             .map(|c| {
@@ -257,7 +296,7 @@ pub(crate) fn position_grid(
         let hi = column_centre.iter().max().copied().unwrap_or(0) + spacing.half_rows;
         let rows = row_params(&surface, spacing, t_c, (lo, hi), (t_lo, t_hi));
         let rot = g.pinion_surfaces.rotation(tooth);
-        bands.push(Band {
+        Some(Band {
             pinion_tooth: tooth,
             pinion_flank: flank,
             phase,
@@ -271,59 +310,66 @@ pub(crate) fn position_grid(
             ),
             column_centre,
             row_params: rows,
-        });
+        })
     }
-    let cells: Vec<(usize, usize, i32, f64)> = bands
-        .iter()
-        .enumerate()
-        .flat_map(|(b, band)| {
-            (0..spacing.columns).flat_map(move |c| {
-                let centre = band.column_centre[c];
-                band.row_params
-                    .iter()
-                    .filter(move |r| (r.0 - centre).abs() <= spacing.half_rows)
-                    .map(move |&(r, t)| (b, c, r, t))
+
+    /// The cells of every band: per column, the rows within `half_rows` of its centre.
+    fn cells(&self, bands: &[Band]) -> Vec<Cell> {
+        let spacing = self.spacing;
+        bands
+            .iter()
+            .enumerate()
+            .flat_map(|(b, band)| {
+                (0..spacing.columns).flat_map(move |c| {
+                    let centre = band.column_centre[c];
+                    band.row_params
+                        .iter()
+                        .filter(move |r| (r.0 - centre).abs() <= spacing.half_rows)
+                        .map(move |&(r, t)| (b, c, r, t))
+                })
             })
+            .collect()
+    }
+
+    /// The grid point of a cell, coupled to the pinion face holding it and to the
+    /// opposing face-gear face; `None` where either is missing.
+    fn grid_point(
+        &self,
+        bands: &[Band],
+        (b, col, row, t): Cell,
+        phi1: f64,
+        phi2: f64,
+    ) -> Option<GridPoint> {
+        let (g, placement, spacing) = (self.geometry, self.placement, self.spacing);
+        let band = &bands[b];
+        let u = spacing.u_first + col as f64 * spacing.d_xi;
+        let (face, pinion_weights) = self.faces.locate(g, band.pinion_tooth, u, t)?;
+        let p1 = g.pinion_surfaces.rotation(band.pinion_tooth)
+            * g.pinion_surfaces.base.subs(u, t).ok()?;
+        let q = placement.fixed_to_face_gear(&placement.pinion_to_fixed(&p1, phi1), phi2);
+        let (f, s, _) = g.opposing_face(&q)?;
+        let gf = &g.face_gear_flanks;
+        let fquad = gf.faces[f];
+        let fw = bilinear_weights(&s);
+        let fnodes = fquad.map(|n| &gf.nodes[gf.index[&n]]);
+        Some(GridPoint {
+            band: b,
+            col,
+            row,
+            u,
+            t,
+            area: spacing.d_xi * spacing.d_eta,
+            pinion_nodes: g.pinion_flanks.faces[face],
+            pinion_weights,
+            face_gear_nodes: fquad,
+            face_gear_weights: fw,
+            face_gear_tooth: gf.face_tooth[f],
+            face_gear_flank: fnodes[0].flank,
+            face_gear_start: Vector2::new(
+                (0..4).map(|a| fw[a] * fnodes[a].u).sum(),
+                (0..4).map(|a| fw[a] * fnodes[a].t).sum(),
+            ),
         })
-        .collect();
-    let points: Vec<GridPoint> = cells
-        .par_iter()
-        .filter_map(|&(b, col, row, t)| {
-            let band = &bands[b];
-            let u = spacing.u_first + col as f64 * spacing.d_xi;
-            let (face, pinion_weights) = faces.locate(g, band.pinion_tooth, u, t)?;
-            let p1 = g.pinion_surfaces.rotation(band.pinion_tooth) * base.subs(u, t).ok()?;
-            let q = placement.fixed_to_face_gear(&placement.pinion_to_fixed(&p1, phi1), phi2);
-            let (f, s, _) = g.opposing_face(&q)?;
-            let gf = &g.face_gear_flanks;
-            let fquad = gf.faces[f];
-            let fw = bilinear_weights(&s);
-            let fnodes = fquad.map(|n| &gf.nodes[gf.index[&n]]);
-            Some(GridPoint {
-                band: b,
-                col,
-                row,
-                u,
-                t,
-                area: spacing.d_xi * spacing.d_eta,
-                pinion_nodes: pf.faces[face],
-                pinion_weights,
-                face_gear_nodes: fquad,
-                face_gear_weights: fw,
-                face_gear_tooth: gf.face_tooth[f],
-                face_gear_flank: fnodes[0].flank,
-                face_gear_start: Vector2::new(
-                    (0..4).map(|a| fw[a] * fnodes[a].u).sum(),
-                    (0..4).map(|a| fw[a] * fnodes[a].t).sum(),
-                ),
-            })
-        })
-        .collect();
-    PositionGrid {
-        phi1,
-        phi2,
-        bands,
-        points,
     }
 }
 

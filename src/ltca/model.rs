@@ -12,7 +12,7 @@ use super::LtcaError;
 use super::compliance::{
     MemberCoupling, MemberInput, PositionCompliance, assemble, member_coupling,
 };
-use super::grid::{GridPoint, GridSpacing, PinionFaceIndex, PositionGrid, position_grid};
+use super::grid::{GridPoint, GridSetup, GridSpacing, PinionFaceIndex, PositionGrid};
 use super::options::{BodyModel, LocalModel, LtcaOptions, PairSelection};
 use super::path::PathTable;
 use super::result::{LoadedCycle, LoadedPoint, LoadedPosition, PairShare};
@@ -80,128 +80,41 @@ impl<'a> LtcaModel<'a> {
         let geometry = ContactGeometry::new(drive, pinion, face_gear, side, &NEW_FLANKS, 1)?;
         let placement = MeshPlacement::new(drive, &tca.options.misalignment);
         let path = PathTable::new(drive, &placement, tca);
-        let b_max = tca
-            .positions
-            .iter()
-            .map(|p| p.state.hertz.b)
-            .fold(0.0f64, f64::max);
-        let band = options.band.unwrap_or(4.0 * b_max);
-        if !(band.is_finite() && band > 0.0) {
-            return Err(LtcaError::InvalidOption {
-                field: "band",
-                reason: format!("{band} mm from the path's Hertz semi-axes: give it explicitly"),
-            });
-        }
-        let (u0, u1) = drive.pinion_axial_range();
-        let columns = options.grid.0;
-        let half_rows = (options.grid.1 / 2).max(2) as i32;
-        let d_xi = (u1 - u0) / columns as f64;
-        let spacing = GridSpacing {
-            columns,
-            half_rows,
-            d_xi,
-            d_eta: band / f64::from(half_rows),
-            u_first: u0 + d_xi / 2.0,
-        };
-        let table_rows = |grids: &[PositionGrid]| {
-            grids
-                .iter()
-                .flat_map(|g| g.bands.iter())
-                .map(|b| {
-                    let lo = b.row_params.first().map_or(0, |r| r.0);
-                    let hi = b.row_params.last().map_or(0, |r| r.0);
-                    (hi - lo + 1) as usize
-                })
-                .max()
-                .unwrap_or(1)
-        };
+        let spacing = grid_spacing(drive, tca, options)?;
         let faces = PinionFaceIndex::new(&geometry);
-        let pitch = TAU / f64::from(drive.pinion.teeth);
-        let k_total = options.positions;
-        let mut grids = Vec::with_capacity(k_total);
-        for k in 0..k_total {
-            let (phi1, phi2) = mesh_angles(drive, tca, MeshPosition { k, of: k_total })?;
-            let grid = position_grid(
-                &geometry,
-                &faces,
-                &placement,
-                &path,
-                &spacing,
-                phi1,
-                phi2,
-                options.pairs == PairSelection::ObservedOnly,
-                pitch,
-                options.phase_margin,
-            );
-            if grid.points.is_empty() {
-                return Err(LtcaError::NoCandidates { position: k });
-            }
-            grids.push(grid);
-        }
-        let table =
-            UniformGridInfluence::new(spacing.d_xi, spacing.d_eta, columns, table_rows(&grids));
+        let setup = GridSetup {
+            geometry: &geometry,
+            faces: &faces,
+            placement: &placement,
+            path: &path,
+            spacing: &spacing,
+            observed_only: options.pairs == PairSelection::ObservedOnly,
+            pitch: TAU / f64::from(drive.pinion.teeth),
+            margin: options.phase_margin,
+        };
+        let grids = position_grids(&setup, drive, tca, options.positions)?;
+        let table = UniformGridInfluence::new(
+            spacing.d_xi,
+            spacing.d_eta,
+            spacing.columns,
+            table_rows(&grids),
+        );
         let material = &drive.pair.material;
         let modulus = (1.0 - material.poisson_ratio.powi(2)) / material.youngs_modulus_mpa;
-        let mut factor_seconds = 0.0;
-        let positions: Vec<PositionModel> = if options.body == BodyModel::FiniteElement {
-            let t = Instant::now();
-            let mat = IsotropicElastic::new(material.youngs_modulus_mpa, material.poisson_ratio)?;
-            let pm = MemberModel::from_mesh(pinion, &mat, ElementKind::C3D8ICalculix)?;
-            let gm = MemberModel::from_mesh(face_gear, &mat, ElementKind::C3D8ICalculix)?;
-            factor_seconds = t.elapsed().as_secs_f64();
-            let (mut pp, mut gp) = (CompliancePool::default(), CompliancePool::default());
-            let pf = &geometry.pinion_flanks;
-            let gf = &geometry.face_gear_flanks;
-            let all = grids.iter().flat_map(|g| g.points.iter());
-            pp.ensure(
-                &pm,
-                all.clone()
-                    .flat_map(|p| p.pinion_nodes.map(|n| (n, pf.nodes[pf.index[&n]].inward))),
-            )?;
-            gp.ensure(
-                &gm,
-                all.flat_map(|p| {
-                    p.face_gear_nodes
-                        .map(|n| (n, gf.nodes[gf.index[&n]].inward))
-                }),
-            )?;
-            grids
-                .into_par_iter()
-                .map(|grid| {
-                    let compliance = position_compliance(
-                        &grid,
-                        &geometry,
-                        &placement,
-                        &pp,
-                        &gp,
-                        options.local,
-                        modulus,
-                    );
-                    PositionModel { grid, compliance }
-                })
-                .collect()
+        let (positions, factor_seconds) = if options.body == BodyModel::FiniteElement {
+            fe_position_models(
+                drive,
+                grids,
+                (pinion, face_gear),
+                &geometry,
+                &placement,
+                options,
+                modulus,
+            )?
         } else {
-            grids
-                .into_iter()
-                .map(|grid| PositionModel {
-                    grid,
-                    compliance: PositionCompliance {
-                        pinion: None,
-                        face_gear: None,
-                    },
-                })
-                .collect()
+            (rigid_position_models(grids), 0.0)
         };
-        // The sense of the pinion axis that makes the levers positive (as in
-        // `crate::stiffness::candidates`): the sign of their sum on the new flanks.
-        let first = &positions[0].grid;
-        let lever_sum: f64 = first
-            .points
-            .iter()
-            .filter_map(|p| raw_point_gap(drive, &geometry, &placement, first, p, &NEW_FLANKS))
-            .map(|pg| pg.lever)
-            .sum();
-        let lever_sign = if lever_sum < 0.0 { -1.0 } else { 1.0 };
+        let lever_sign = lever_sign(drive, &geometry, &placement, &positions[0].grid);
         Ok(Self {
             drive,
             lever_sign,
@@ -398,6 +311,150 @@ impl<'a> LtcaModel<'a> {
         pg.lever *= self.lever_sign;
         (pg.lever > 0.0).then_some(pg)
     }
+}
+
+/// The grid spacing: `options.grid` columns across the pinion's face width and rows
+/// over a band of `options.band` (else 4 times the path's largest Hertz semi-axis $b$)
+/// on each side of the contact line.
+fn grid_spacing(
+    drive: &FaceGearDrive,
+    tca: &TcaResult,
+    options: &LtcaOptions,
+) -> Result<GridSpacing, LtcaError> {
+    let b_max = tca
+        .positions
+        .iter()
+        .map(|p| p.state.hertz.b)
+        .fold(0.0f64, f64::max);
+    let band = options.band.unwrap_or(4.0 * b_max);
+    if !(band.is_finite() && band > 0.0) {
+        return Err(LtcaError::InvalidOption {
+            field: "band",
+            reason: format!("{band} mm from the path's Hertz semi-axes: give it explicitly"),
+        });
+    }
+    let (u0, u1) = drive.pinion_axial_range();
+    let columns = options.grid.0;
+    let half_rows = (options.grid.1 / 2).max(2) as i32;
+    let d_xi = (u1 - u0) / columns as f64;
+    Ok(GridSpacing {
+        columns,
+        half_rows,
+        d_xi,
+        d_eta: band / f64::from(half_rows),
+        u_first: u0 + d_xi / 2.0,
+    })
+}
+
+/// The grids of the `k_total` positions of the mesh cycle; fails at a position with no
+/// grid point.
+fn position_grids(
+    setup: &GridSetup,
+    drive: &FaceGearDrive,
+    tca: &TcaResult,
+    k_total: usize,
+) -> Result<Vec<PositionGrid>, LtcaError> {
+    let mut grids = Vec::with_capacity(k_total);
+    for k in 0..k_total {
+        let (phi1, phi2) = mesh_angles(drive, tca, MeshPosition { k, of: k_total })?;
+        let grid = setup.position_grid(phi1, phi2);
+        if grid.points.is_empty() {
+            return Err(LtcaError::NoCandidates { position: k });
+        }
+        grids.push(grid);
+    }
+    Ok(grids)
+}
+
+/// The most rows any band spans (the influence table's row count).
+fn table_rows(grids: &[PositionGrid]) -> usize {
+    grids
+        .iter()
+        .flat_map(|g| g.bands.iter())
+        .map(|b| {
+            let lo = b.row_params.first().map_or(0, |r| r.0);
+            let hi = b.row_params.last().map_or(0, |r| r.0);
+            (hi - lo + 1) as usize
+        })
+        .max()
+        .unwrap_or(1)
+}
+
+/// The positions with the compliances of both FE members (`meshes`: pinion, face
+/// gear) at their grid points, and the time the members' assembly and factorization
+/// took (s).
+fn fe_position_models(
+    drive: &FaceGearDrive,
+    grids: Vec<PositionGrid>,
+    (pinion, face_gear): (&MemberMesh, &MemberMesh),
+    geometry: &ContactGeometry,
+    placement: &MeshPlacement,
+    options: &LtcaOptions,
+    modulus: f64,
+) -> Result<(Vec<PositionModel>, f64), LtcaError> {
+    let material = &drive.pair.material;
+    let t = Instant::now();
+    let mat = IsotropicElastic::new(material.youngs_modulus_mpa, material.poisson_ratio)?;
+    let pm = MemberModel::from_mesh(pinion, &mat, ElementKind::C3D8ICalculix)?;
+    let gm = MemberModel::from_mesh(face_gear, &mat, ElementKind::C3D8ICalculix)?;
+    let factor_seconds = t.elapsed().as_secs_f64();
+    let (mut pp, mut gp) = (CompliancePool::default(), CompliancePool::default());
+    let pf = &geometry.pinion_flanks;
+    let gf = &geometry.face_gear_flanks;
+    let all = grids.iter().flat_map(|g| g.points.iter());
+    pp.ensure(
+        &pm,
+        all.clone()
+            .flat_map(|p| p.pinion_nodes.map(|n| (n, pf.nodes[pf.index[&n]].inward))),
+    )?;
+    gp.ensure(
+        &gm,
+        all.flat_map(|p| {
+            p.face_gear_nodes
+                .map(|n| (n, gf.nodes[gf.index[&n]].inward))
+        }),
+    )?;
+    let positions = grids
+        .into_par_iter()
+        .map(|grid| {
+            let compliance =
+                position_compliance(&grid, geometry, placement, &pp, &gp, options.local, modulus);
+            PositionModel { grid, compliance }
+        })
+        .collect();
+    Ok((positions, factor_seconds))
+}
+
+/// The positions with rigid bodies (no member compliance).
+fn rigid_position_models(grids: Vec<PositionGrid>) -> Vec<PositionModel> {
+    grids
+        .into_iter()
+        .map(|grid| PositionModel {
+            grid,
+            compliance: PositionCompliance {
+                pinion: None,
+                face_gear: None,
+            },
+        })
+        .collect()
+}
+
+/// The sense of the pinion axis that makes the levers positive (as in
+/// `crate::stiffness::candidates`): the sign of their sum on the new flanks of the
+/// `first` position's grid.
+fn lever_sign(
+    drive: &FaceGearDrive,
+    geometry: &ContactGeometry,
+    placement: &MeshPlacement,
+    first: &PositionGrid,
+) -> f64 {
+    let lever_sum: f64 = first
+        .points
+        .iter()
+        .filter_map(|p| raw_point_gap(drive, geometry, placement, first, p, &NEW_FLANKS))
+        .map(|pg| pg.lever)
+        .sum();
+    if lever_sum < 0.0 { -1.0 } else { 1.0 }
 }
 
 /// Separation of grid point `p` from the face gear along its normal, both flanks worn
