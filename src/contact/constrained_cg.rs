@@ -184,45 +184,12 @@ pub fn solve_constrained_cg(
     options: &CgOptions,
 ) -> Result<CgSolution, ContactSolveError> {
     validate(problem, options)?;
-    let &ContactProblem {
-        compliance: a,
-        gaps: g0,
-        levers: h,
-        moment,
-    } = problem;
-    let m = g0.len();
-    let q: Vec<f64> = (0..m).map(|i| g0[i] / h[i]).collect();
-
-    // Polonsky & Keer in x = h F.
-    let mut x = vec![moment / m as f64; m];
-    let mut t = vec![0.0; m];
-    let mut work = vec![0.0; m]; // F = x / h, then t / h
-    let mut ax = vec![0.0; m]; // A F
-    let mut s = vec![0.0; m];
-    let mut v = vec![0.0; m];
-    let (mut delta, mut g_old) = (0.0, 1.0);
+    let mut cg = CgState::new(problem);
     let mut converged = false;
     let mut iterations = 0;
-    let mut theta;
     loop {
-        // 1. Scaled gaps of the current iterate and the approach.
-        for i in 0..m {
-            work[i] = x[i] / h[i];
-        }
-        symmetric_matvec(a, &work, &mut ax);
-        let (mut sum, mut count) = (0.0, 0usize);
-        for i in 0..m {
-            s[i] = q[i] + ax[i] / h[i];
-            if x[i] > 0.0 {
-                sum += s[i];
-                count += 1;
-            }
-        }
-        theta = sum / count as f64;
-        for si in s.iter_mut() {
-            *si -= theta; // s is now the residual r = g / h
-        }
-        if kkt_residual(&x, &s, h, &ax, moment) <= options.tolerance {
+        cg.residual_and_approach();
+        if cg.kkt_residual() <= options.tolerance {
             converged = true;
             break;
         }
@@ -230,18 +197,122 @@ pub fn solve_constrained_cg(
             break;
         }
         iterations += 1;
-        // 2. Search direction.
+        cg.search_direction();
+        let Some(tau) = cg.step_length() else {
+            break; // no descent left (converged to rounding, or A not SPD)
+        };
+        cg.update(tau);
+    }
+    polish_or_fall_back(problem, options, &cg, iterations, converged)
+}
+
+/// The CG iterate in $x = h F$ (module doc, "Constrained conjugate gradient") and its
+/// work vectors.
+struct CgState<'a> {
+    a: &'a DMatrix<f64>,
+    h: &'a [f64],
+    moment: f64,
+    /// Scaled unloaded gaps $q_i = g^0_i / h_i$.
+    q: Vec<f64>,
+    x: Vec<f64>,
+    /// Search direction.
+    t: Vec<f64>,
+    /// $F = x / h$, then $t / h$.
+    work: Vec<f64>,
+    /// $A F$.
+    ax: Vec<f64>,
+    /// Scaled gaps $s = q + Kx$, then the residual $r = s - \theta$.
+    s: Vec<f64>,
+    /// $K t$.
+    v: Vec<f64>,
+    delta: f64,
+    g_old: f64,
+    /// $N_c$, the number of loaded points.
+    count: usize,
+    theta: f64,
+}
+
+impl<'a> CgState<'a> {
+    /// The uniform start $x_i = T/m$, $\delta = 0$, $G_{old} = 1$.
+    fn new(problem: &ContactProblem<'a>) -> Self {
+        let &ContactProblem {
+            compliance: a,
+            gaps: g0,
+            levers: h,
+            moment,
+        } = problem;
+        let m = g0.len();
+        Self {
+            a,
+            h,
+            moment,
+            q: (0..m).map(|i| g0[i] / h[i]).collect(),
+            x: vec![moment / m as f64; m],
+            t: vec![0.0; m],
+            work: vec![0.0; m],
+            ax: vec![0.0; m],
+            s: vec![0.0; m],
+            v: vec![0.0; m],
+            delta: 0.0,
+            g_old: 1.0,
+            count: 0,
+            theta: 0.0,
+        }
+    }
+
+    /// Step 1: the scaled gaps of the current iterate, the approach $\theta$ (their
+    /// mean over the loaded points) and the residual $r = s - \theta$ (left in `s`).
+    fn residual_and_approach(&mut self) {
+        let (m, h, x, s) = (self.x.len(), self.h, &self.x, &mut self.s);
+        for i in 0..m {
+            self.work[i] = x[i] / h[i];
+        }
+        symmetric_matvec(self.a, &self.work, &mut self.ax);
+        let (mut sum, mut count) = (0.0, 0usize);
+        for i in 0..m {
+            s[i] = self.q[i] + self.ax[i] / h[i];
+            if x[i] > 0.0 {
+                sum += s[i];
+                count += 1;
+            }
+        }
+        let theta = sum / count as f64;
+        for si in s.iter_mut() {
+            *si -= theta; // s is now the residual r = g / h
+        }
+        self.count = count;
+        self.theta = theta;
+    }
+
+    /// The KKT residual of the current iterate (module doc).
+    fn kkt_residual(&self) -> f64 {
+        kkt_residual(&self.x, &self.s, self.h, &self.ax, self.moment)
+    }
+
+    /// Step 2: the search direction $t_i = r_i + \delta (G/G_{old})\, t_i$ on the
+    /// loaded points, 0 elsewhere.
+    fn search_direction(&mut self) {
+        let (m, x, s) = (self.x.len(), &self.x, &self.s);
         let g: f64 = (0..m).filter(|&i| x[i] > 0.0).map(|i| s[i] * s[i]).sum();
-        let beta = delta * g / g_old;
+        let beta = self.delta * g / self.g_old;
         for i in 0..m {
-            t[i] = if x[i] > 0.0 { s[i] + beta * t[i] } else { 0.0 };
+            self.t[i] = if x[i] > 0.0 {
+                s[i] + beta * self.t[i]
+            } else {
+                0.0
+            };
         }
-        g_old = g;
-        // 3. Step length.
+        self.g_old = g;
+    }
+
+    /// Step 3: the step length $\tau = \sum r_i t_i / \sum v_i t_i$ over the loaded
+    /// points, $v = Kt$ minus its mean there; `None` when there is no descent.
+    fn step_length(&mut self) -> Option<f64> {
+        let (m, h, x, t, v) = (self.x.len(), self.h, &self.x, &self.t, &mut self.v);
         for i in 0..m {
-            work[i] = t[i] / h[i];
+            self.work[i] = t[i] / h[i];
         }
-        symmetric_matvec(a, &work, &mut v);
+        symmetric_matvec(self.a, &self.work, v);
         let mut v_mean = 0.0;
         for i in 0..m {
             v[i] /= h[i];
@@ -249,19 +320,24 @@ pub fn solve_constrained_cg(
                 v_mean += v[i];
             }
         }
-        v_mean /= count as f64;
+        v_mean /= self.count as f64;
         let (mut num, mut den) = (0.0, 0.0);
         for i in 0..m {
             if x[i] > 0.0 {
-                num += s[i] * t[i];
+                num += self.s[i] * t[i];
                 den += (v[i] - v_mean) * t[i];
             }
         }
         if !(den > 0.0 && num.is_finite()) {
-            break; // no descent left (converged to rounding, or A not SPD)
+            return None;
         }
-        let tau = num / den;
-        // 4.-5. Update, project, reactivate penetrated points.
+        Some(num / den)
+    }
+
+    /// Steps 4 to 6: the update projected on $x \ge 0$, the penetrated open points
+    /// reactivated (restarting the conjugation), and the moment balance.
+    fn update(&mut self, tau: f64) {
+        let (m, x, s, t) = (self.x.len(), &mut self.x, &self.s, &self.t);
         for i in 0..m {
             if x[i] > 0.0 {
                 x[i] = (x[i] - tau * t[i]).max(0.0);
@@ -274,23 +350,35 @@ pub fn solve_constrained_cg(
                 overlap = true;
             }
         }
-        delta = if overlap { 0.0 } else { 1.0 };
-        // 6. Moment balance.
+        self.delta = if overlap { 0.0 } else { 1.0 };
         let total: f64 = x.iter().sum();
         if total > 0.0 {
-            let scale = moment / total;
+            let scale = self.moment / total;
             x.iter_mut().for_each(|xi| *xi *= scale);
         } else {
             // Everything released: restart from the first point to touch.
-            let first = first_to_touch(&q);
-            x[first] = moment;
-            delta = 0.0;
+            let first = first_to_touch(&self.q);
+            x[first] = self.moment;
+            self.delta = 0.0;
         }
     }
+}
 
+/// The exact polish from the CG iterate's support; if it does not settle, the
+/// converged CG iterate with its moment made exact, else
+/// [`ContactSolveError::NoConvergence`].
+fn polish_or_fall_back(
+    problem: &ContactProblem<'_>,
+    options: &CgOptions,
+    cg: &CgState,
+    iterations: usize,
+    converged: bool,
+) -> Result<CgSolution, ContactSolveError> {
+    let (h, moment, x) = (cg.h, cg.moment, &cg.x);
+    let m = x.len();
     let forces: Vec<f64> = (0..m).map(|i| x[i] / h[i]).collect();
-    let cg_residual = kkt_residual(&x, &s, h, &ax, moment);
-    let displacement_scale = max_abs(&ax);
+    let cg_residual = cg.kkt_residual();
+    let displacement_scale = max_abs(&cg.ax);
     if let Some(solution) = polish(
         problem,
         &forces,
@@ -310,7 +398,7 @@ pub fn solve_constrained_cg(
     let total: f64 = (0..m).map(|i| h[i] * forces[i]).sum();
     let scale = moment / total;
     forces.iter_mut().for_each(|f| *f *= scale);
-    Ok(finish(problem, forces, theta, iterations))
+    Ok(finish(problem, forces, cg.theta, iterations))
 }
 
 fn validate(problem: &ContactProblem<'_>, options: &CgOptions) -> Result<(), ContactSolveError> {
