@@ -1,7 +1,8 @@
 //! The 20-node quadratic (serendipity) hexahedron, ccx C3D20R (reduced 2x2x2
 //! integration) and C3D20 (full 3x3x3).
 //!
-//! Node order as ccx/Abaqus: corners 1-8 as C3D8, then the mid-edge nodes
+//! Node order as ccx/Abaqus ([`crate::mesh::topology`]): corners 1-8 as C3D8, then
+//! the mid-edge nodes
 //! 9 (1-2), 10 (2-3), 11 (3-4), 12 (4-1), 13 (5-6), 14 (6-7), 15 (7-8), 16 (8-5),
 //! 17 (1-5), 18 (2-6), 19 (3-7), 20 (4-8). Shape functions (Zienkiewicz & Taylor,
 //! *The Finite Element Method*, vol. 1, sec. 8.7): at a corner
@@ -14,7 +15,7 @@
 use nalgebra::{DMatrix, Matrix3, Matrix6, Point3, SMatrix, Vector3};
 
 use super::FeError;
-use crate::mesh::quality::CORNERS;
+use crate::mesh::topology::{CORNERS, EDGES};
 
 /// Integration rule.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -27,23 +28,9 @@ pub enum Integration {
 
 /// Natural coordinates of the 20 nodes.
 pub fn node_coordinates() -> [[f64; 3]; 20] {
-    const EDGES: [(usize, usize); 12] = [
-        (0, 1),
-        (1, 2),
-        (2, 3),
-        (3, 0),
-        (4, 5),
-        (5, 6),
-        (6, 7),
-        (7, 4),
-        (0, 4),
-        (1, 5),
-        (2, 6),
-        (3, 7),
-    ];
     let mut out = [[0.0; 3]; 20];
     out[..8].copy_from_slice(&CORNERS);
-    for (k, (a, b)) in EDGES.iter().enumerate() {
+    for (k, [a, b]) in EDGES.iter().enumerate() {
         for c in 0..3 {
             out[8 + k][c] = 0.5 * (CORNERS[*a][c] + CORNERS[*b][c]);
         }

@@ -45,10 +45,11 @@
 use nalgebra::{Matrix3, Matrix6, Point3, SMatrix, SVector, SymmetricEigen, Vector3, Vector6};
 use rayon::prelude::*;
 
-use super::hex8::{self, CORNERS};
+use super::hex8;
 use super::hex8i::{self, ModeScaling};
 use super::hex20::{self, Integration};
 use super::{ElementKind, FeError, IsotropicElastic};
+use crate::mesh::topology::CORNERS;
 
 /// A stress in Voigt order xx, yy, zz, xy, yz, zx (tensor shear components), MPa.
 pub type Stress = Vector6<f64>;

@@ -23,7 +23,7 @@ use crate::geometry::curve::Side;
 use crate::geometry::deviation::Member;
 use crate::mesh::Assembly;
 use crate::mesh::member::MemberMesh;
-use crate::mesh::quality::EDGES;
+use crate::mesh::topology::EDGES;
 use nalgebra::{Point3, Vector3};
 use std::collections::HashMap;
 use std::fmt::Write as _;

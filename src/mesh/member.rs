@@ -25,8 +25,9 @@
 use super::error::MeshError;
 use super::options::MeshOptions;
 use super::profile::{HalfProfile, face_gear_half_profile, spur_half_profile};
-use super::quality::{self, FACES, Quality};
+use super::quality::{self, Quality};
 use super::section::{NodeKind, SectionTemplate, rim_layers};
+use super::topology::FACES;
 use crate::geometry::FaceGearDrive;
 use crate::geometry::curve::Side;
 use crate::geometry::deviation::{FlankDeviation, Member};

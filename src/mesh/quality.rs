@@ -1,5 +1,5 @@
-//! Element geometry of trilinear hexahedra (C3D8 corner order, `shared/reference/
-//! fe-and-decks.md`): Jacobian determinants at the 2x2x2 Gauss points, volume, the
+//! Element geometry of trilinear hexahedra (C3D8 corner order, [`super::topology`]):
+//! Jacobian determinants at the 2x2x2 Gauss points, volume, the
 //! scaled Jacobian and the edge-length aspect ratio.
 //!
 //! - The **scaled Jacobian** of an element is the smallest over its 8 corners of
@@ -10,47 +10,8 @@
 //! - The volume $\sum_g \det J_g$ (unit weights) is exact for a trilinear hexahedron
 //!   (det J is at most quadratic in each natural coordinate).
 
+use super::topology::{CORNERS, EDGES};
 use nalgebra::{Matrix3, Point3, Vector3};
-
-/// Natural coordinates of the corners.
-pub const CORNERS: [[f64; 3]; 8] = [
-    [-1.0, -1.0, -1.0],
-    [1.0, -1.0, -1.0],
-    [1.0, 1.0, -1.0],
-    [-1.0, 1.0, -1.0],
-    [-1.0, -1.0, 1.0],
-    [1.0, -1.0, 1.0],
-    [1.0, 1.0, 1.0],
-    [-1.0, 1.0, 1.0],
-];
-
-/// Faces S1..S6 as local corner indices in the order of the conventions
-/// (S1 = 1-2-3-4, S2 = 5-8-7-6, S3 = 1-5-6-2, S4 = 2-6-7-3, S5 = 3-7-8-4, S6 = 4-8-5-1);
-/// with this order the right-hand normal points *into* the element.
-pub const FACES: [[usize; 4]; 6] = [
-    [0, 1, 2, 3],
-    [4, 7, 6, 5],
-    [0, 4, 5, 1],
-    [1, 5, 6, 2],
-    [2, 6, 7, 3],
-    [3, 7, 4, 0],
-];
-
-/// The 12 edges as local corner pairs.
-pub const EDGES: [[usize; 2]; 12] = [
-    [0, 1],
-    [1, 2],
-    [2, 3],
-    [3, 0],
-    [4, 5],
-    [5, 6],
-    [6, 7],
-    [7, 4],
-    [0, 4],
-    [1, 5],
-    [2, 6],
-    [3, 7],
-];
 
 /// Jacobian matrix $\partial x/\partial(\xi, \eta, \zeta)$ (columns) at a point.
 pub fn jacobian(x: &[Point3<f64>; 8], xi: [f64; 3]) -> Matrix3<f64> {

@@ -44,7 +44,7 @@ use crate::geometry::face_gear::FaceGearSurface;
 use crate::geometry::sampling::Region;
 use crate::geometry::surface::ParametricSurface;
 use crate::mesh::MemberMesh;
-use crate::mesh::quality::FACES;
+use crate::mesh::topology::FACES;
 use crate::tca::MeshPlacement;
 
 /// Which geometry gives the unloaded gaps.
