@@ -3,6 +3,7 @@
 use crate::excitation::ExcitationError;
 use crate::gear_data::PairError;
 use crate::geometry::GeometryError;
+use crate::math::InvalidValue;
 use crate::mesh::MeshError;
 use crate::stiffness::StiffnessError;
 
@@ -20,13 +21,8 @@ pub enum CylindricalError {
     #[error(transparent)]
     Excitation(#[from] ExcitationError),
     /// An input constant out of its range.
-    #[error("{part}: {field} must be {expected}, got {value}")]
-    Invalid {
-        part: &'static str,
-        field: &'static str,
-        value: f64,
-        expected: &'static str,
-    },
+    #[error(transparent)]
+    Invalid(#[from] InvalidValue),
     /// A value or a combination of values out of range, or a step that failed; `step`
     /// names the part, `reason` the value and its limit.
     #[error("{step}: {reason}")]

@@ -28,6 +28,7 @@
 
 use super::CylindricalError;
 use crate::contact::hertz::{ContactMaterial, checked_contact_modulus};
+use crate::math::InvalidValue;
 
 const STEP: &str = "lubrication";
 
@@ -35,12 +36,12 @@ fn positive(field: &'static str, v: f64) -> Result<f64, CylindricalError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(CylindricalError::Invalid {
+        Err(CylindricalError::Invalid(InvalidValue {
             part: STEP,
             field,
             value: v,
             expected: "positive and finite",
-        })
+        }))
     }
 }
 

@@ -1,11 +1,13 @@
 //! Numerical building blocks shared by every later stage: tolerances, root finders,
-//! rotations, Gauss-Legendre quadrature and the involute function.
+//! rotations, Gauss-Legendre quadrature and the involute function, and the payload of
+//! an input constant out of its range ([`InvalidValue`]).
 //!
 //! Nothing here knows about gears beyond the involute function
 //! $\operatorname{inv}\alpha = \tan\alpha - \alpha$.
 
 pub mod elliptic;
 pub mod fourier;
+pub mod invalid;
 pub mod involute_fn;
 pub mod linspace;
 pub mod quadrature;
@@ -15,6 +17,7 @@ pub mod tolerance;
 
 pub use elliptic::{carlson_rd, carlson_rf, ellip_e, ellip_k};
 pub use fourier::{FourierFit, fit_fourier_series};
+pub use invalid::InvalidValue;
 pub use involute_fn::{inv, inv_inverse};
 pub use linspace::linspace;
 pub use roots::{RootError, brent, newton2};

@@ -142,11 +142,13 @@ impl ShaftElement {
         inner_diameter: f64,
         material: ShaftMaterial,
     ) -> Result<Self, RotorError> {
-        let bad = |field: &'static str, value: f64| RotorError::Invalid {
-            part: "shaft element",
-            field,
-            value,
-            expected: "positive and finite",
+        let bad = |field: &'static str, value: f64| {
+            RotorError::Invalid(crate::math::InvalidValue {
+                part: "shaft element",
+                field,
+                value,
+                expected: "positive and finite",
+            })
         };
         for (field, v) in [
             ("length", length),

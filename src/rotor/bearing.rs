@@ -43,12 +43,12 @@ impl Bearing {
             ("k_theta_y", k_theta_y),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(RotorError::Invalid {
+                return Err(RotorError::Invalid(crate::math::InvalidValue {
                     part: "bearing",
                     field,
                     value: v,
                     expected: "zero or positive",
-                });
+                }));
             }
         }
         Ok(Self {

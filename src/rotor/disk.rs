@@ -49,12 +49,12 @@ impl Disk {
             ("density", density),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(RotorError::Invalid {
+                return Err(RotorError::Invalid(crate::math::InvalidValue {
                     part: "rigid disk",
                     field,
                     value: v,
                     expected: "positive and finite",
-                });
+                }));
             }
         }
         if !(bore_radius.is_finite() && (0.0..outer_radius).contains(&bore_radius)) {

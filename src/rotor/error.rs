@@ -6,13 +6,8 @@ pub enum RotorError {
     #[error(transparent)]
     Excitation(#[from] crate::excitation::ExcitationError),
     /// A model parameter out of its range.
-    #[error("{part}: {field} must be {expected}, got {value}")]
-    Invalid {
-        part: &'static str,
-        field: &'static str,
-        value: f64,
-        expected: &'static str,
-    },
+    #[error(transparent)]
+    Invalid(#[from] crate::math::InvalidValue),
     /// A value or a combination of values out of range, or a numerical step that
     /// failed; `step` names the part, `reason` the value and its limit.
     #[error("{step}: {reason}")]
