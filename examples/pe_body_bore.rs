@@ -64,7 +64,7 @@ fn main() {
         let theta_pitch = g.operating_pressure_angle.tan();
         let c = tooth_compliance(gear, &el, theta_pitch, None, FoundationConvention::Sainsot);
         let tors = annulus_torsion_compliance(gear.profile.base_radius, rf, gear.bore_radius, &el);
-        let k = mesh_stiffness(&g, [None, None], 200).mean() * 1e3;
+        let k = mesh_stiffness(&g, [None, None], 200).stats().mean * 1e3;
         // Outside the fit's domain the pair file is refused (the row shows the raw fit).
         let file = if pair.validate().is_ok() {
             "accepted"

@@ -49,7 +49,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     stiffness.worn_cycles = 1e7;
     let k = analysis.stiffness(&stiffness, Some(&life), &mut |_, _| {})?;
     for run in std::iter::once(&k.new).chain(k.worn.as_ref()) {
-        let (mean, lo, hi) = run.curve.stats();
+        let facegear::math::SeriesStats {
+            mean,
+            min: lo,
+            max: hi,
+        } = run.curve.stats();
         println!(
             "{}: k_m mean {:.3e} N/m, amplitude {:.1} %",
             run.label,

@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let iso = iso6336_stiffness(&pair, eps);
     println!(
         "k_m mean: potential energy {:.4e} N/m, ISO 6336 c_gamma_alpha b {:.4e} N/m",
-        pe.mean() * 1e3,
+        pe.stats().mean * 1e3,
         iso.c_gamma_alpha * b * 1e6
     );
 
@@ -33,7 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "LTCA over {} mesh cycles: k_m mean {:.4e} N/m, STE {:.2} um p-p",
         life.setup.meshes,
-        ltca.mean() * 1e3,
+        ltca.stats().mean * 1e3,
         ltca.ste_peak_to_peak() * 1e3
     );
 

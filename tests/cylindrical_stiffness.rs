@@ -190,10 +190,10 @@ fn potential_energy_against_iso_within_sanity_band() {
         eprintln!(
             "{name}: PE K_m {:.4e} N/mm, max single pair {kmax:.4e} N/mm; ISO c' b {iso_single:.4e}, \
              c_gamma_alpha b {iso_mesh:.4e} (line-load factor {:.4}; without it {iso_mesh_unloaded:.4e})",
-            k.mean(),
+            k.stats().mean,
             iso.line_load_factor
         );
-        let ratio = k.mean() / iso_mesh_unloaded;
+        let ratio = k.stats().mean / iso_mesh_unloaded;
         assert!(ratio > 0.7 && ratio < 1.3, "{name}: PE / ISO = {ratio}");
         let ratio = kmax / iso_single;
         assert!(
@@ -207,11 +207,13 @@ fn potential_energy_against_iso_within_sanity_band() {
 fn wear_lowers_mean_stiffness_monotonically_and_linearly() {
     let pair = load("hcr-32-25-seed.toml");
     let g = CylindricalGearing::try_new(&pair).unwrap();
-    let k0 = mesh_stiffness(&g, [None, None], 200).mean();
+    let k0 = mesh_stiffness(&g, [None, None], 200).stats().mean;
     let mut reductions = Vec::new();
     for cycles in [2e6, 6e6, 1e7] {
         let w = archard_wear(&g, &pair, cycles, 201).unwrap();
-        let k = mesh_stiffness(&g, [Some(&w.profiles[0]), Some(&w.profiles[1])], 200).mean();
+        let k = mesh_stiffness(&g, [Some(&w.profiles[0]), Some(&w.profiles[1])], 200)
+            .stats()
+            .mean;
         let r = (1.0 - k / k0) * 100.0;
         eprintln!(
             "wear {cycles:e} cycles: max depth gear1 {:.3} um, gear2 {:.3} um, K_m {k:.5e} N/mm, \
@@ -358,7 +360,7 @@ fn cli_writes_summary_csv_and_png() {
     assert_eq!(km.len(), 4);
     assert_near!(
         km[0],
-        mesh_stiffness(&g, [None, None], 100).mean() * 1e3,
+        mesh_stiffness(&g, [None, None], 100).stats().mean * 1e3,
         rel = 1e-12
     );
     for i in 1..4 {

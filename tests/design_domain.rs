@@ -669,7 +669,11 @@ fn mesh_and_stiffness(p: &GearPair) -> Result<MeshStiffness, String> {
             ));
         }
     }
-    let (km_mean, km_min, km_max) = curve.stats();
+    let facegear::math::SeriesStats {
+        mean: km_mean,
+        min: km_min,
+        max: km_max,
+    } = curve.stats();
     if !(km_min > 0.0 && km_max.is_finite()) {
         return Err(format!("k_m {:?}", curve.km));
     }

@@ -132,7 +132,7 @@ fn km_does_not_fall_as_the_bore_grows() {
                         None,
                         FoundationConvention::Sainsot,
                     );
-                    let km = mesh_stiffness(&g, [None, None], 100).mean() * 1e3;
+                    let km = mesh_stiffness(&g, [None, None], 100).stats().mean * 1e3;
                     eprintln!(
                         "{name}: bore {bore:7.3} mm (h_f {h:.3}): body 1/k_f {:.4e} mm/N, K_m {km:.5e} N/m",
                         c.foundation

@@ -435,7 +435,10 @@ fn pair_stiffness_series_follows_the_potential_energy_curve() {
     let new = mesh_stiffness(&g, [None, None], 400);
     let (cos, sin, source) = series(&pair, 0.0).expect("new");
     assert!((cos[0] - 1.0).abs() < 1e-12);
-    assert!((source.km_mean_n_per_m.unwrap() - new.mean() * 1e3).abs() < 1e-6 * new.mean() * 1e3);
+    assert!(
+        (source.km_mean_n_per_m.unwrap() - new.stats().mean * 1e3).abs()
+            < 1e-6 * new.stats().mean * 1e3
+    );
     // The series at the samples, against the samples.
     let p = SdofParams {
         stiffness: cos,
@@ -446,7 +449,7 @@ fn pair_stiffness_series_follows_the_potential_energy_curve() {
         .k
         .iter()
         .zip(&new.t)
-        .map(|(k, t)| (p.stiffness_at(t * std::f64::consts::TAU) - k / new.mean()).powi(2))
+        .map(|(k, t)| (p.stiffness_at(t * std::f64::consts::TAU) - k / new.stats().mean).powi(2))
         .sum::<f64>()
         / new.k.len() as f64)
         .sqrt();
@@ -455,7 +458,13 @@ fn pair_stiffness_series_follows_the_potential_energy_curve() {
         rel < 0.05
             && (rms
                 - rel
-                    * (new.k.iter().map(|k| (k / new.mean()).powi(2)).sum::<f64>() / 400.0).sqrt())
+                    * (new
+                        .k
+                        .iter()
+                        .map(|k| (k / new.stats().mean).powi(2))
+                        .sum::<f64>()
+                        / 400.0)
+                        .sqrt())
             .abs()
                 < 1e-9,
         "rms {rms} vs reported {rel}"
@@ -463,6 +472,6 @@ fn pair_stiffness_series_follows_the_potential_energy_curve() {
     let w = archard_wear(&g, &pair, 1e7, 201).expect("wear");
     let worn = mesh_stiffness(&g, [Some(&w.profiles[0]), Some(&w.profiles[1])], 400);
     let (cw, _, _) = series(&pair, 1e7).expect("worn");
-    assert!((cw[0] - worn.mean() / new.mean()).abs() < 1e-12 && cw[0] < 1.0);
+    assert!((cw[0] - worn.stats().mean / new.stats().mean).abs() < 1e-12 && cw[0] < 1.0);
     assert!(series(&pair, -1.0).is_err());
 }

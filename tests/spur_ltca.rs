@@ -92,14 +92,14 @@ fn mean_mesh_stiffness_agrees_with_iso_6336_and_potential_energy() {
     let iso = iso6336_stiffness(&pair, gearing.contact_ratio());
     // c_gamma_alpha [N/(mm um)] x b [mm] = N/um = 1e3 N/mm.
     let k_iso = iso.c_gamma_alpha * pair.pair.face_width_mm * 1e3;
-    let k_pe = mesh_stiffness(&gearing, [None, None], 400).mean();
-    let k = r.cycle.mean();
+    let k_pe = mesh_stiffness(&gearing, [None, None], 400).stats().mean;
+    let k = r.cycle.stats().mean;
     let (d_iso, d_pe) = (k / k_iso - 1.0, k / k_pe - 1.0);
     eprintln!(
         "k_m mean {k:.4e} N/mm (min {:.4e}, max {:.4e}); ISO c_gamma_alpha b {k_iso:.4e} \
          ({:+.1} %); potential energy {k_pe:.4e} ({:+.1} %)",
-        r.cycle.min(),
-        r.cycle.max(),
+        r.cycle.stats().min,
+        r.cycle.stats().max,
         100.0 * d_iso,
         100.0 * d_pe
     );
@@ -244,9 +244,9 @@ fn the_ltca_command_writes_the_cycle() {
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let key = |k: &str| summary[k].as_f64().unwrap();
-    assert!((key("km_mean_n_per_m") / (r.cycle.mean() * 1e3) - 1.0).abs() < 1e-9);
-    assert!((key("km_min_n_per_m") / (r.cycle.min() * 1e3) - 1.0).abs() < 1e-12);
-    assert!((key("km_max_n_per_m") / (r.cycle.max() * 1e3) - 1.0).abs() < 1e-12);
+    assert!((key("km_mean_n_per_m") / (r.cycle.stats().mean * 1e3) - 1.0).abs() < 1e-9);
+    assert!((key("km_min_n_per_m") / (r.cycle.stats().min * 1e3) - 1.0).abs() < 1e-12);
+    assert!((key("km_max_n_per_m") / (r.cycle.stats().max * 1e3) - 1.0).abs() < 1e-12);
     assert!((key("load_share_max") - r.cycle.load_share_max()).abs() < 1e-12);
     assert!(key("km_spread_over_cycles_rel") < 1e-9);
     assert_eq!(key("meshes"), 56.0);
@@ -278,7 +278,7 @@ fn with_the_local_compliance_single_and_mean_stiffness_are_near_iso_c_prime_and_
     let mut model = SpurContactModel::new(&pair, &options).unwrap();
     let cycle = model.mesh_cycle(POSITIONS).unwrap();
     let single = cycle.mean_with_pairs(1).unwrap();
-    let mean = cycle.mean();
+    let mean = cycle.stats().mean;
     let (d1, d2) = (single / c_prime - 1.0, mean / c_gamma - 1.0);
     let bare = run().cycle.mean_with_pairs(1).unwrap() / c_prime - 1.0;
     eprintln!(

@@ -141,7 +141,11 @@ fn stiffness_curve_balances_the_torque_and_hands_the_load_over() {
         let share: f64 = p.pairs.iter().map(|q| q.force).sum();
         assert!((share - p.total_force).abs() < 1e-9 * p.total_force);
     }
-    let (mean, lo, hi) = curve.stats();
+    let facegear::math::SeriesStats {
+        mean,
+        min: lo,
+        max: hi,
+    } = curve.stats();
     eprintln!(
         "k_m over the cycle: mean {mean:.4e}, min {lo:.4e}, max {hi:.4e} N/mm; fit k0 {:.4e}, rms rel {:.3e}; \
          solve {:.2} s, factor {:.2} s",

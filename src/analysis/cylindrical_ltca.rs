@@ -17,6 +17,7 @@ use crate::gear_data::CylindricalPair;
 use crate::io::csv_table::CsvTable;
 use crate::io::plot::{Series, plot_lines_png};
 use crate::io::summary::Summary;
+use crate::math::SeriesStats;
 use std::path::Path;
 
 /// The spur LTCA over the hunting period, with ISO 6336 and the potential-energy
@@ -61,7 +62,9 @@ impl CylindricalLtcaReport {
             pair_name: pair.name.clone(),
             meshes: life.setup.meshes,
             iso_km: iso6336_stiffness(pair, eps).c_gamma_alpha * pair.pair.face_width_mm * 1e3,
-            potential_energy_km: mesh_stiffness(&life.model.gearing, [None, None], 400).mean(),
+            potential_energy_km: mesh_stiffness(&life.model.gearing, [None, None], 400)
+                .stats()
+                .mean,
             pitch_error_scale: if life.has_pitch_errors {
                 pitch_error_scale
             } else {
@@ -89,9 +92,9 @@ impl CylindricalLtcaReport {
         s.set_u64("positions", ltca.positions_per_mesh as u64);
         s.set_f64("contact_ratio", eps)?
             .set_f64("pitch_error_scale", pitch_error_scale)?
-            .set_f64("km_mean_n_per_m", ltca.mean() * 1e3)?
-            .set_f64("km_min_n_per_m", ltca.min() * 1e3)?
-            .set_f64("km_max_n_per_m", ltca.max() * 1e3)?
+            .set_f64("km_mean_n_per_m", ltca.stats().mean * 1e3)?
+            .set_f64("km_min_n_per_m", ltca.stats().min * 1e3)?
+            .set_f64("km_max_n_per_m", ltca.stats().max * 1e3)?
             .set_f64("ste_pp_um", ltca.ste_peak_to_peak() * 1e3)?
             .set_f64("load_share_max", ltca.load_share_max())?
             .set_f64("multi_contact_fraction", ltca.multi_contact_fraction())?
@@ -188,21 +191,12 @@ fn mean_with_loaded(ltca: &HuntingLtca, loaded: usize) -> Option<f64> {
         .filter(|s| s.loaded_pairs() == loaded)
         .map(|s| s.mesh_stiffness)
         .collect();
-    (!k.is_empty()).then(|| k.iter().sum::<f64>() / k.len() as f64)
+    (!k.is_empty()).then(|| SeriesStats::of(&k).mean)
 }
 
 /// Largest relative spread of $k_m$ over the cycles at one position of the cycle.
 fn spread_over_cycles(ltca: &HuntingLtca) -> f64 {
     (0..ltca.positions_per_mesh)
-        .map(|n| {
-            let k = ltca.at_position(n);
-            let (lo, hi) = k
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                    (a.min(*v), b.max(*v))
-                });
-            let mean = k.iter().sum::<f64>() / k.len() as f64;
-            (hi - lo) / mean
-        })
+        .map(|n| SeriesStats::of(&ltca.at_position(n)).relative_peak_to_peak())
         .fold(0.0, f64::max)
 }

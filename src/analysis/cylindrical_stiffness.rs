@@ -143,8 +143,8 @@ impl CylindricalStiffnessReport {
             });
         }
         let km_new = match states.iter().find(|s| s.cycles == 0.0) {
-            Some(s) => s.mesh.mean(),
-            None => mesh_stiffness(&gearing, [None, None], samples).mean(),
+            Some(s) => s.mesh.stats().mean,
+            None => mesh_stiffness(&gearing, [None, None], samples).stats().mean,
         };
         Ok(Self {
             km_new,
@@ -194,16 +194,16 @@ impl CylindricalStiffnessReport {
                 self.iso.c_gamma_alpha * self.face_width * 1e6,
             )?
             .set_f64_list("worn_cycles", &list(&|st| st.cycles))?
-            .set_f64_list("km_mean_n_per_m", &list(&|st| st.mesh.mean() * 1e3))?
+            .set_f64_list("km_mean_n_per_m", &list(&|st| st.mesh.stats().mean * 1e3))?
             .set_f64_list(
                 "km_reduction_percent",
-                &list(&|st| (1.0 - st.mesh.mean() / km0) * 100.0),
+                &list(&|st| (1.0 - st.mesh.stats().mean / km0) * 100.0),
             )?
-            .set_f64_list("km_min_n_per_m", &list(&|st| st.mesh.min() * 1e3))?
-            .set_f64_list("km_max_n_per_m", &list(&|st| st.mesh.max() * 1e3))?
+            .set_f64_list("km_min_n_per_m", &list(&|st| st.mesh.stats().min * 1e3))?
+            .set_f64_list("km_max_n_per_m", &list(&|st| st.mesh.stats().max * 1e3))?
             .set_f64_list(
                 "km_peak_to_peak_n_per_m",
-                &list(&|st| (st.mesh.max() - st.mesh.min()) * 1e3),
+                &list(&|st| st.mesh.stats().peak_to_peak() * 1e3),
             )?;
         for (i, key) in ["wear_max_depth_gear1_um", "wear_max_depth_gear2_um"]
             .into_iter()

@@ -139,9 +139,12 @@ impl CylindricalWearReport {
             )?
             .set_f64_list("max_depth_gear1_um", &list(&|i| depth_max(0, i) * 1e3))?
             .set_f64_list("max_depth_gear2_um", &list(&|i| depth_max(1, i) * 1e3))?
-            .set_f64_list("km_mean_n_per_m", &list(&|i| reps[i].ltca.mean() * 1e3))?
-            .set_f64_list("km_min_n_per_m", &list(&|i| reps[i].ltca.min() * 1e3))?
-            .set_f64_list("km_max_n_per_m", &list(&|i| reps[i].ltca.max() * 1e3))?
+            .set_f64_list(
+                "km_mean_n_per_m",
+                &list(&|i| reps[i].ltca.stats().mean * 1e3),
+            )?
+            .set_f64_list("km_min_n_per_m", &list(&|i| reps[i].ltca.stats().min * 1e3))?
+            .set_f64_list("km_max_n_per_m", &list(&|i| reps[i].ltca.stats().max * 1e3))?
             .set_f64_list(
                 "ste_pp_um",
                 &list(&|i| reps[i].ltca.ste_peak_to_peak() * 1e3),
@@ -150,7 +153,7 @@ impl CylindricalWearReport {
                 "loaded_contact_ratio",
                 &list(&|i| 1.0 + reps[i].ltca.multi_contact_fraction()),
             )?
-            .set_f64("new_km_mean_n_per_m", life.new.mean() * 1e3)?
+            .set_f64("new_km_mean_n_per_m", life.new.stats().mean * 1e3)?
             .set_f64(
                 "new_loaded_contact_ratio",
                 1.0 + life.new.multi_contact_fraction(),
@@ -349,5 +352,5 @@ fn max(v: &[f64]) -> f64 {
 }
 
 fn mean(v: &[f64]) -> f64 {
-    v.iter().sum::<f64>() / v.len() as f64
+    crate::math::SeriesStats::of(v).mean
 }

@@ -147,17 +147,20 @@ fn cycle_keys(
     c: &LoadedCycle,
     observed: i32,
 ) -> Result<(), AnalysisError> {
-    let (mean, lo, hi) = c.mesh_stiffness_stats();
+    let km = c.mesh_stiffness_stats();
     s.set_f64(
         format!("{prefix}loaded_te_peak_to_peak_arcsec"),
         c.loaded_te_peak_to_peak() * ARCSEC_PER_RAD,
     )?;
     s.set_f64(format!("{prefix}max_pressure_mpa"), c.max_pressure())?;
     s.set_f64(format!("{prefix}contact_area_mm2"), c.max_contact_area())?;
-    s.set_f64(format!("{prefix}km_mean_n_per_m"), mean * 1e3)?;
-    s.set_f64(format!("{prefix}km_min_n_per_m"), lo * 1e3)?;
-    s.set_f64(format!("{prefix}km_max_n_per_m"), hi * 1e3)?;
-    s.set_f64(format!("{prefix}km_amplitude_rel"), (hi - lo) / mean)?;
+    s.set_f64(format!("{prefix}km_mean_n_per_m"), km.mean * 1e3)?;
+    s.set_f64(format!("{prefix}km_min_n_per_m"), km.min * 1e3)?;
+    s.set_f64(format!("{prefix}km_max_n_per_m"), km.max * 1e3)?;
+    s.set_f64(
+        format!("{prefix}km_amplitude_rel"),
+        km.relative_peak_to_peak(),
+    )?;
     s.set_f64_list(
         format!("{prefix}load_share_observed_pair"),
         &c.positions

@@ -76,7 +76,7 @@ pub fn pair_stiffness_series(
     }
     let gearing = CylindricalGearing::try_new(pair)?;
     let new = mesh_stiffness(&gearing, [None, None], PAIR_SAMPLES);
-    let k_new = new.mean();
+    let k_new = new.stats().mean;
     let mesh = if cycles > 0.0 {
         let w = archard_wear(&gearing, pair, cycles, 201)?;
         mesh_stiffness(
@@ -101,7 +101,7 @@ pub fn pair_stiffness_series(
         fit.sin.clone(),
         StiffnessSource {
             label: "pair",
-            km_mean_n_per_m: Some(mesh.mean() * 1e3),
+            km_mean_n_per_m: Some(mesh.stats().mean * 1e3),
             fit_rms_rel: Some(fit.residual_rms_rel),
         },
     ))

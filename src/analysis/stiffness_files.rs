@@ -28,11 +28,11 @@ use std::path::Path;
 impl FaceGearStiffness {
     fn curve_keys(s: &mut Summary, prefix: &str, run: &CurveRun) -> Result<(), AnalysisError> {
         let c = &run.curve;
-        let (mean, lo, hi) = c.stats();
+        let km = c.stats();
         let n_per_m = |v: f64| v * 1e3;
-        s.set_f64(format!("{prefix}km_mean_n_per_m"), n_per_m(mean))?;
-        s.set_f64(format!("{prefix}km_min_n_per_m"), n_per_m(lo))?;
-        s.set_f64(format!("{prefix}km_max_n_per_m"), n_per_m(hi))?;
+        s.set_f64(format!("{prefix}km_mean_n_per_m"), n_per_m(km.mean))?;
+        s.set_f64(format!("{prefix}km_min_n_per_m"), n_per_m(km.min))?;
+        s.set_f64(format!("{prefix}km_max_n_per_m"), n_per_m(km.max))?;
         s.set_f64(format!("{prefix}km_amplitude_rel"), c.relative_amplitude())?;
         s.set_f64(format!("{prefix}fourier_k0_n_per_m"), n_per_m(c.fit.mean))?;
         s.set_f64_list(

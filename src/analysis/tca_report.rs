@@ -10,6 +10,7 @@ use crate::geometry::face_gear::radius_of;
 use crate::io::csv_table::{CsvCell, CsvTable};
 use crate::io::plot::{Series, plot_lines_png};
 use crate::io::summary::Summary;
+use crate::math::SeriesStats;
 use crate::tca::path::{EdgeContact, TcaResult};
 use crate::tca::placement::MeshPlacement;
 use crate::tca::{TcaOptions, run_tca};
@@ -51,6 +52,7 @@ impl TcaReport {
         let radii: Vec<f64> = pos.iter().map(|p| p.state.face_gear_radius).collect();
         let mid = &pos[pos.len() / 2].state;
         let fold = |v: &[f64], f: fn(f64, f64) -> f64, init: f64| v.iter().copied().fold(init, f);
+        let (te_stats, radius) = (SeriesStats::of(&te), SeriesStats::of(&radii));
         let m = &r.options.misalignment;
         let mut s = Summary::new();
         s.set_bool("edge_contact", r.edge_contact)
@@ -66,22 +68,10 @@ impl TcaReport {
             );
         for (k, v) in [
             ("te_max_abs_arcsec", fold(&te, |a, b| a.max(b.abs()), 0.0)),
-            (
-                "te_peak_to_peak_arcsec",
-                fold(&te, f64::max, f64::NEG_INFINITY) - fold(&te, f64::min, f64::INFINITY),
-            ),
-            (
-                "contact_radius_mean_mm",
-                radii.iter().sum::<f64>() / radii.len() as f64,
-            ),
-            (
-                "contact_radius_min_mm",
-                fold(&radii, f64::min, f64::INFINITY),
-            ),
-            (
-                "contact_radius_max_mm",
-                fold(&radii, f64::max, f64::NEG_INFINITY),
-            ),
+            ("te_peak_to_peak_arcsec", te_stats.peak_to_peak()),
+            ("contact_radius_mean_mm", radius.mean),
+            ("contact_radius_min_mm", radius.min),
+            ("contact_radius_max_mm", radius.max),
             ("ellipse_major_mm", mid.unloaded_major),
             ("ellipse_minor_mm", mid.unloaded_minor),
             ("hertz_a_mm", mid.hertz.a),

@@ -42,7 +42,7 @@ pub fn run_stiffness(args: &CylindricalStiffnessArgs) -> Result<(), Error> {
     let km: Vec<String> = report
         .states
         .iter()
-        .map(|s| format!("{:.4e}", s.mesh.mean() * 1e3))
+        .map(|s| format!("{:.4e}", s.mesh.stats().mean * 1e3))
         .collect();
     eprintln!(
         "facegear: stiffness of '{}' written to {} (contact ratio {:.4}, K_m {} N/m, ISO c_gamma_alpha b {:.4e} N/m)",

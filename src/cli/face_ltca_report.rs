@@ -109,7 +109,7 @@ pub fn run(args: &FaceLtcaArgs) -> Result<(), Error> {
         pair.name,
         crate::cli::shown(&args.out),
         options.positions,
-        new.mesh_stiffness().iter().sum::<f64>() / options.positions as f64 * 1e3,
+        new.mesh_stiffness_stats().mean * 1e3,
         new.loaded_te_peak_to_peak() * ARCSEC_PER_RAD,
         new.max_pressure()
     );

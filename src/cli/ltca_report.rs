@@ -127,7 +127,7 @@ pub fn run_ltca(args: &CylindricalLtcaArgs) -> Result<(), Error> {
         pair.name,
         report.meshes,
         crate::cli::shown(&args.out),
-        ltca.mean() * 1e3,
+        ltca.stats().mean * 1e3,
         ltca.ste_peak_to_peak() * 1e3,
         k_iso * 1e3,
         k_pe * 1e3

@@ -94,14 +94,14 @@ pub fn run_stiffness(args: &StiffnessArgs) -> Result<(), Error> {
     })?;
     create_dir(&args.out)?;
     report.write(&args.out)?;
-    let (mean, lo, hi) = report.new.curve.stats();
+    let km = report.new.curve.stats();
     eprintln!(
         "facegear: stiffness of '{}' written to {} (k_m {:.4e} N/m mean, {:.4e} to {:.4e}; factor {:.1} s, solve {:.1} s)",
         pair.name,
         crate::cli::shown(&args.out),
-        mean * 1e3,
-        lo * 1e3,
-        hi * 1e3,
+        km.mean * 1e3,
+        km.min * 1e3,
+        km.max * 1e3,
         report.new.factor_seconds,
         report.new.solve_seconds
     );

@@ -179,18 +179,9 @@ impl SpurMeshCycle {
     pub fn stiffness(&self) -> Vec<f64> {
         self.positions.iter().map(|p| p.mesh_stiffness).collect()
     }
-    /// Mean over the cycle (N/mm; uniform samples).
-    pub fn mean(&self) -> f64 {
-        let k = self.stiffness();
-        k.iter().sum::<f64>() / k.len() as f64
-    }
-    pub fn min(&self) -> f64 {
-        self.stiffness().into_iter().fold(f64::INFINITY, f64::min)
-    }
-    pub fn max(&self) -> f64 {
-        self.stiffness()
-            .into_iter()
-            .fold(f64::NEG_INFINITY, f64::max)
+    /// Mean, smallest and largest $k_m$ over the cycle (N/mm; uniform samples).
+    pub fn stats(&self) -> crate::math::SeriesStats {
+        crate::math::SeriesStats::of(&self.stiffness())
     }
     /// Mean $k_m$ (N/mm) over the positions with `pairs` pairs on the path of contact;
     /// `None` when there are none.
@@ -201,7 +192,7 @@ impl SpurMeshCycle {
             .filter(|p| p.pairs.len() == pairs)
             .map(|p| p.mesh_stiffness)
             .collect();
-        (!k.is_empty()).then(|| k.iter().sum::<f64>() / k.len() as f64)
+        (!k.is_empty()).then(|| crate::math::SeriesStats::of(&k).mean)
     }
     /// Largest load share of one tooth pair over the cycle.
     pub fn load_share_max(&self) -> f64 {

@@ -54,6 +54,7 @@ use super::ltca::{PositionSetup, SpurContactModel};
 use super::pair_errors::ProfileModification;
 use crate::excitation::hunting::gcd;
 use crate::excitation::pitch_error::{PitchDeviations, mesh_gaps};
+use crate::math::SeriesStats;
 use crate::stiffness::StiffnessError;
 
 /// The per-tooth additions to the rigid gaps (mm).
@@ -184,27 +185,14 @@ impl HuntingLtca {
         let s = &self.samples[i];
         s.mesh as f64 + s.position as f64 / self.positions_per_mesh as f64
     }
-    pub fn mean(&self) -> f64 {
-        let k = self.stiffness();
-        k.iter().sum::<f64>() / k.len() as f64
-    }
-    pub fn min(&self) -> f64 {
-        self.stiffness().into_iter().fold(f64::INFINITY, f64::min)
-    }
-    pub fn max(&self) -> f64 {
-        self.stiffness()
-            .into_iter()
-            .fold(f64::NEG_INFINITY, f64::max)
+    /// Mean, smallest and largest $k_m$ over the period (N/mm).
+    pub fn stats(&self) -> SeriesStats {
+        SeriesStats::of(&self.stiffness())
     }
     /// Peak-to-peak loaded transmission error over the period (mm).
     pub fn ste_peak_to_peak(&self) -> f64 {
-        let (lo, hi) = self
-            .samples
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
-                (a.min(s.ste), b.max(s.ste))
-            });
-        hi - lo
+        let ste: Vec<f64> = self.samples.iter().map(|s| s.ste).collect();
+        SeriesStats::of(&ste).peak_to_peak()
     }
     /// Largest load share of one tooth pair.
     pub fn load_share_max(&self) -> f64 {

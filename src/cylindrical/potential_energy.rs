@@ -164,15 +164,10 @@ pub struct MeshStiffness {
 }
 
 impl MeshStiffness {
-    /// Mean over the cycle (N/mm): the samples are uniform in $t$.
-    pub fn mean(&self) -> f64 {
-        self.k.iter().sum::<f64>() / self.k.len() as f64
-    }
-    pub fn max(&self) -> f64 {
-        self.k.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-    }
-    pub fn min(&self) -> f64 {
-        self.k.iter().copied().fold(f64::INFINITY, f64::min)
+    /// Mean, smallest and largest $K$ over the cycle (N/mm): the samples are uniform
+    /// in $t$.
+    pub fn stats(&self) -> crate::math::SeriesStats {
+        crate::math::SeriesStats::of(&self.k)
     }
 }
 

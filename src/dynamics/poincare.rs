@@ -86,10 +86,12 @@ fn close(a: &Vector2<f64>, b: &Vector2<f64>, tol: f64) -> bool {
 }
 
 fn range(values: impl Iterator<Item = f64>) -> f64 {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-        (lo.min(v), hi.max(v))
-    });
-    if hi >= lo { hi - lo } else { 0.0 }
+    let s = crate::math::SeriesStats::of(&values.collect::<Vec<f64>>());
+    if s.max >= s.min {
+        s.peak_to_peak()
+    } else {
+        0.0
+    }
 }
 
 /// Classifies a section `points` (in time order) with the orbit extent taken from the

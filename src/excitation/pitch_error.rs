@@ -222,9 +222,7 @@ impl PitchDeviations {
 
     /// $\max_k F_{pk} - \min_k F_{pk}$ (the total cumulative pitch deviation $F_p$), mm.
     pub fn range(&self) -> f64 {
-        let max = self.cumulative.iter().copied().fold(f64::MIN, f64::max);
-        let min = self.cumulative.iter().copied().fold(f64::MAX, f64::min);
-        max - min
+        crate::math::SeriesStats::of(&self.cumulative).peak_to_peak()
     }
 
     /// The deviations along the flank normal, $F_{pk} \cos\alpha_t \cos\beta_b$, mm.

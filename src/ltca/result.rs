@@ -96,10 +96,7 @@ impl LoadedCycle {
 
     /// Peak-to-peak of [`Self::loaded_te`] (rad).
     pub fn loaded_te_peak_to_peak(&self) -> f64 {
-        let te = self.loaded_te();
-        let hi = te.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let lo = te.iter().copied().fold(f64::INFINITY, f64::min);
-        hi - lo
+        crate::math::SeriesStats::of(&self.loaded_te()).peak_to_peak()
     }
 
     /// $k_m$ at each position (N/mm).
@@ -111,15 +108,8 @@ impl LoadedCycle {
     }
 
     /// Mean, smallest and largest $k_m$ over the cycle (N/mm).
-    pub fn mesh_stiffness_stats(&self) -> (f64, f64, f64) {
-        let km = self.mesh_stiffness();
-        let mean = km.iter().sum::<f64>() / km.len() as f64;
-        let (lo, hi) = km
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
-                (l.min(v), h.max(v))
-            });
-        (mean, lo, hi)
+    pub fn mesh_stiffness_stats(&self) -> crate::math::SeriesStats {
+        crate::math::SeriesStats::of(&self.mesh_stiffness())
     }
 
     /// Largest pressure (MPa) and largest loaded area (mm^2) over the cycle.

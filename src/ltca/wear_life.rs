@@ -84,13 +84,13 @@ impl WearContact for LoadedWear<'_, '_> {
 
 /// The figures of a loaded cycle that a wear snapshot keeps.
 pub fn contact_report(cycle: &LoadedCycle) -> ContactReport {
-    let (mean, lo, hi) = cycle.mesh_stiffness_stats();
+    let km = cycle.mesh_stiffness_stats();
     ContactReport {
-        mesh_stiffness_amplitude: (hi - lo) / mean,
+        mesh_stiffness_amplitude: km.relative_peak_to_peak(),
         loaded_te_peak_to_peak: cycle.loaded_te_peak_to_peak(),
         max_pressure: cycle.max_pressure(),
         max_contact_area: cycle.max_contact_area(),
-        mean_mesh_stiffness: mean,
+        mean_mesh_stiffness: km.mean,
         loaded_rotation: cycle.positions.iter().map(|p| p.theta).collect(),
     }
 }

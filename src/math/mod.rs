@@ -1,6 +1,7 @@
 //! Numerical building blocks shared by every later stage: tolerances, root finders,
 //! rotations, Gauss-Legendre quadrature and the involute function, and the payload of
-//! an input constant out of its range ([`InvalidValue`]).
+//! an input constant out of its range ([`InvalidValue`]), and the mean, min and max of
+//! a series ([`SeriesStats`]).
 //!
 //! Nothing here knows about gears beyond the involute function
 //! $\operatorname{inv}\alpha = \tan\alpha - \alpha$.
@@ -13,6 +14,7 @@ pub mod linspace;
 pub mod quadrature;
 pub mod roots;
 pub mod rotation;
+pub mod stats;
 pub mod tolerance;
 
 pub use elliptic::{carlson_rd, carlson_rf, ellip_e, ellip_k};
@@ -22,3 +24,4 @@ pub use involute_fn::{inv, inv_inverse};
 pub use linspace::linspace;
 pub use roots::{RootError, brent, newton2};
 pub use rotation::{rotation_about, rotation_derivative_complex_step, skew};
+pub use stats::SeriesStats;

@@ -304,6 +304,6 @@ impl MeshExcitation {
 
     /// Mean of $k_m$ over a mesh cycle, N/mm.
     pub fn mean_stiffness(&self) -> f64 {
-        self.cycle_stiffness.iter().sum::<f64>() / self.samples_per_mesh as f64
+        crate::math::SeriesStats::of(&self.cycle_stiffness).mean
     }
 }

@@ -173,7 +173,7 @@ impl PeriodicSystem {
         let k_of = |kappa: f64| &self.stiffness + v * v.transpose() * kappa;
 
         // Static start under the mean load and stiffness.
-        let mean = |s: &[f64]| s.iter().sum::<f64>() / s.len() as f64;
+        let mean = |s: &[f64]| crate::math::SeriesStats::of(s).mean;
         let f_mean = &self.constant_load + &self.load_shape * mean(&self.load);
         let mut x = k_of(mean(&self.mesh_stiffness))
             .lu()

@@ -26,6 +26,7 @@
 use super::StiffnessError;
 use super::loaded::{ContactModel, ContactOptions, LoadedPosition};
 use crate::geometry::FaceGearDrive;
+use crate::math::SeriesStats;
 use crate::math::{FourierFit, fit_fourier_series};
 use crate::mesh::MeshPosition;
 use crate::mesh::assembly::mesh_angles;
@@ -80,19 +81,13 @@ pub struct StiffnessCurve {
 
 impl StiffnessCurve {
     /// Mean, smallest and largest sample (N/mm).
-    pub fn stats(&self) -> (f64, f64, f64) {
-        let n = self.km.len() as f64;
-        (
-            self.km.iter().sum::<f64>() / n,
-            self.km.iter().copied().fold(f64::INFINITY, f64::min),
-            self.km.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        )
+    pub fn stats(&self) -> SeriesStats {
+        SeriesStats::of(&self.km)
     }
 
     /// Peak-to-peak of the samples over their mean.
     pub fn relative_amplitude(&self) -> f64 {
-        let (mean, lo, hi) = self.stats();
-        (hi - lo) / mean
+        self.stats().relative_peak_to_peak()
     }
 }
 
