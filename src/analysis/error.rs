@@ -44,6 +44,8 @@ pub enum AnalysisError {
     Excitation(#[from] ExcitationError),
     #[error(transparent)]
     Rotor(#[from] RotorError),
+    #[error(transparent)]
+    Setting(#[from] super::SettingError),
     #[error("dynamics signal analysis: {0}")]
     Signal(#[from] SignalError),
     /// A wear life handed to a later stage lacks a wear state it needs.

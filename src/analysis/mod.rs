@@ -15,6 +15,11 @@
 //! | FE tooth stresses (root, contact), new and worn | [`FaceGearStress::compute`] | [`FaceGearStress`] |
 //!
 //! Errors are [`AnalysisError`]: each stage's own error, or a check of the API.
+//! The settings of the FE stages are checked against their limits before any work by
+//! their `validate` ([`limits`]: [`StiffnessSettings::validate`],
+//! [`FaceGearStress::validate`], [`LoadedContactOptions::validate`],
+//! [`DynamicsSettings::validate`]), whose [`SettingError`] names the field, its value
+//! and the limit.
 //!
 //! # Example
 //! ```
@@ -43,6 +48,7 @@ mod face_gear;
 mod geometry;
 mod geometry_files;
 mod hunting_files;
+pub mod limits;
 mod loaded_contact;
 mod loaded_contact_files;
 mod mesh_report;
@@ -63,6 +69,7 @@ pub use dynamics_report::{AnalysedResponse, DynamicsReport, DynamicsSettings};
 pub use error::AnalysisError;
 pub use face_gear::FaceGearAnalysis;
 pub use geometry::{FaceGearGeometry, GeometryOptions};
+pub use limits::SettingError;
 pub use loaded_contact::{FaceGearLoadedContact, LoadedContactOptions};
 pub use mesh_report::{FaceGearMeshes, MeshFormats, MeshStageOptions};
 pub use sdof_report::{
@@ -71,7 +78,7 @@ pub use sdof_report::{
 pub use stiffness::{
     CcxComparison, CurveRun, FaceGearStiffness, StiffnessSettings, peak_memory_mb,
 };
-pub use stress::{FaceGearStress, MemberStress, StressRun};
+pub use stress::{FaceGearStress, MemberStress, STRESS_WORN_CYCLES, StressRun};
 pub use tca_report::TcaReport;
 pub use wear_life::{
     ContactKind, MAX_WEAR_FRACTION_OF_THICKNESS, WearLifeOptions, check_wear_depth, wear_life,

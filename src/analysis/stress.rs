@@ -254,15 +254,37 @@ fn run_state(
     )
 }
 
+/// Wear cycles of the worn flanks of the stress stage by default.
+pub const STRESS_WORN_CYCLES: f64 = 15e7;
+
 impl FaceGearStress {
+    /// The stage's settings for a drive: the stiffness stage's
+    /// ([`StiffnessSettings::new`]) with the worn flanks after [`STRESS_WORN_CYCLES`].
+    pub fn settings(drive: &FaceGearDrive) -> StiffnessSettings {
+        StiffnessSettings {
+            worn_cycles: STRESS_WORN_CYCLES,
+            ..StiffnessSettings::new(drive)
+        }
+    }
+
+    /// Checks `settings` as the stage uses them: the Fourier order lowered to what the
+    /// positions carry (the stage reports no fit), then
+    /// [`StiffnessSettings::validate`].
+    pub fn validate(settings: &StiffnessSettings) -> Result<(), super::SettingError> {
+        settings.with_fit_order_of_positions().validate()
+    }
+
     /// The new (and worn, when `settings.worn_cycles > 0`) runs; `wear` reuses a wear
-    /// run whose last snapshot is at `settings.worn_cycles`.
+    /// run whose last snapshot is at `settings.worn_cycles`. The Fourier order of the
+    /// curve is lowered to what the positions carry
+    /// ([`StiffnessSettings::with_fit_order_of_positions`]).
     pub fn compute(
         drive: &FaceGearDrive,
         settings: &StiffnessSettings,
         wear: Option<&WearResult>,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Self, AnalysisError> {
+        let settings = &settings.with_fit_order_of_positions();
         let (new, worn) = new_and_worn(
             drive,
             settings,

@@ -19,6 +19,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use super::{create_dir, load_pair};
+use crate::analysis::options::MeshDensity;
 use crate::analysis::{FaceGearAnalysis, LoadedContactOptions};
 use crate::error::Error;
 
@@ -49,7 +50,7 @@ pub struct FaceLtcaArgs {
     pub teeth: usize,
     /// Elements per tooth of the FE meshes: face width x tooth height x thickness.
     #[arg(long, default_value = "12x21x3")]
-    pub density: String,
+    pub density: MeshDensity,
 }
 
 fn parse_grid(s: &str) -> Result<(usize, usize), Error> {
@@ -66,9 +67,6 @@ fn parse_grid(s: &str) -> Result<(usize, usize), Error> {
 
 /// Runs `facegear ltca`.
 pub fn run(args: &FaceLtcaArgs) -> Result<(), Error> {
-    let density = super::limits::parse_density(&args.density)?;
-    super::limits::loaded_teeth(args.teeth, false)?;
-    super::limits::check_mesh("ltca", args.teeth, density, |e| e.factor_bytes())?;
     let pair = load_pair(args.pair.as_deref())?;
     let analysis = FaceGearAnalysis::new(&pair)?;
     let drive = analysis.drive();
@@ -82,15 +80,6 @@ pub fn run(args: &FaceLtcaArgs) -> Result<(), Error> {
         Some(t) => t * 1e3,
         None => drive.pair.pinion_torque(),
     };
-    if !(args.worn_cycles.is_finite() && args.worn_cycles >= 0.0) {
-        return Err(Error::Check {
-            step: "command line",
-            reason: format!(
-                "--worn-cycles {}: must be zero or positive",
-                args.worn_cycles
-            ),
-        });
-    }
     let mut options = LoadedContactOptions {
         worn_cycles: args.worn_cycles,
         ..Default::default()
@@ -99,7 +88,9 @@ pub fn run(args: &FaceLtcaArgs) -> Result<(), Error> {
     options.ltca.positions = args.positions;
     options.ltca.grid = parse_grid(&args.grid)?;
     options.mesh.teeth = args.teeth;
-    options.mesh.density = density;
+    options.mesh.density = args.density;
+    options.validate().map_err(super::limits::option_error)?;
+    super::limits::check_mesh("ltca", args.teeth, args.density, |e| e.factor_bytes())?;
     let lc = analysis.loaded_contact(&options)?;
     create_dir(&args.out)?;
     lc.write(&args.out)?;

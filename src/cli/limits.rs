@@ -19,30 +19,23 @@ pub const MAX_MEMORY_GB: f64 = 4096.0;
 
 /// `tca --positions` (and the TCA flags of `wear`, `mesh`): positions along the path.
 pub const MAX_TCA_POSITIONS: usize = 2001;
-/// `stiffness --positions`: positions over a mesh cycle (as `ltca`).
-pub const MAX_STIFFNESS_POSITIONS: usize = crate::analysis::options::MAX_LTCA_POSITIONS;
-/// `stiffness --fourier-order`.
-pub const MAX_FOURIER_ORDER: usize = 64;
-/// `--teeth` of the FE meshes (per member).
-pub const MAX_MESH_TEETH: usize = 15;
-/// Elements per tooth in any direction of `--density`.
-pub const MAX_DENSITY_PER_DIRECTION: usize = 1000;
-/// `dynamics --seconds` and `--transient-seconds` (s).
-pub const MAX_DYNAMICS_SECONDS: f64 = 10.0;
-/// `dynamics --section-revolutions` and `--section-transient-revolutions`.
-pub const MAX_SECTION_REVOLUTIONS: usize = 10_000;
-/// `dynamics --steps-per-mesh`.
-pub const MAX_STEPS_PER_MESH: usize = 5000;
-/// Integration steps of one dynamics state (recorded + transient).
-pub const MAX_DYNAMICS_STEPS: f64 = 2e7;
+/// The analysis API's limits: `stiffness --positions` (as `ltca`), `--fourier-order`,
+/// `--teeth` of the FE meshes (per member), elements per tooth in any direction of
+/// `--density`, `wear --cycles` and `--worn-cycles` (pinion revolutions), `dynamics
+/// --seconds`, `--transient-seconds`, `--section-revolutions`, `--steps-per-mesh` and
+/// its integration steps per state, the values of a comma-separated list.
+pub use crate::analysis::limits::{
+    MAX_DENSITY_PER_DIRECTION, MAX_DYNAMICS_SECONDS, MAX_DYNAMICS_STEPS, MAX_FOURIER_ORDER,
+    MAX_LIST, MAX_MESH_TEETH, MAX_SECTION_REVOLUTIONS, MAX_STEPS_PER_MESH, MAX_STIFFNESS_POSITIONS,
+    MAX_WEAR_CYCLES,
+};
+use crate::analysis::limits::{SettingError, check_count, check_density_cap, check_real};
 /// `sdof --periods` and `--transient-periods`.
 pub const MAX_SDOF_PERIODS: usize = 1_000_000;
 /// `sdof --sweep ...:COUNT`.
 pub const MAX_SDOF_SWEEP: usize = 10_000;
 /// Periods times sweep values of one `sdof` run.
 pub const MAX_SDOF_TOTAL_PERIODS: f64 = 5e7;
-/// `wear --cycles` (pinion revolutions).
-pub const MAX_WEAR_CYCLES: f64 = 1e11;
 /// `wear --grid` (nodes per flank in each direction).
 pub const MAX_WEAR_GRID: usize = 401;
 /// `wear --path-points`, `--major-points`.
@@ -51,8 +44,6 @@ pub const MAX_TABLE_POINTS: usize = 1000;
 pub const MAX_GEOMETRY_POINTS: usize = 2001;
 /// `cylindrical stiffness --samples`, `cylindrical rotor --samples-per-mesh`.
 pub const MAX_SAMPLES: usize = 100_000;
-/// Values of a comma-separated list (`--worn-cycles`, `--torque-nm`, `--cycles`).
-pub const MAX_LIST: usize = 100;
 
 /// Bytes per node of the `mesh` command (members, assembly, deck, VTU and STL text;
 /// measured: the default 5-tooth 51x81x4 mesh, 333,112 nodes, peaks at 306 MB, 920
@@ -128,44 +119,54 @@ pub fn check_memory(what: &str, estimate: f64) -> Result<(), Error> {
 }
 
 /// `min <= value <= max` for a count option.
-pub fn count(option: &str, value: usize, min: usize, max: usize) -> Result<(), Error> {
-    if value < min || value > max {
-        return Err(command_line(format!(
-            "{option} must be between {min} and {max}, got {value}"
-        )));
-    }
-    Ok(())
+pub fn count(option: &'static str, value: usize, min: usize, max: usize) -> Result<(), Error> {
+    check_count(option, value, min, max).map_err(refusal)
 }
 
 /// `min <= value <= max` (finite) for a real option; `unit` follows the numbers.
-pub fn real(option: &str, value: f64, min: f64, max: f64, unit: &str) -> Result<(), Error> {
-    if !(value.is_finite() && value >= min && value <= max) {
-        return Err(command_line(format!(
-            "{option} must be a finite number between {} and {}{unit}, got {value}",
-            plain(min),
-            plain(max)
-        )));
-    }
-    Ok(())
+pub fn real(
+    option: &'static str,
+    value: f64,
+    min: f64,
+    max: f64,
+    unit: &'static str,
+) -> Result<(), Error> {
+    check_real(option, value, (min, max), unit).map_err(refusal)
 }
 
-/// A limit as a user writes it: `0`, `400`, `0.5`, `1e11`.
-fn plain(x: f64) -> String {
-    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
+/// A refusal of the analysis API whose field is already the option's name.
+fn refusal(e: SettingError) -> Error {
+    command_line(e.to_string())
+}
+
+/// A settings refusal of the analysis API ([`crate::analysis::SettingError`]) as the
+/// command line's, its fields named as the options.
+pub fn option_error(e: SettingError) -> Error {
+    refusal(e.renamed(option_name))
+}
+
+/// The option of a settings field of the loaded-mesh stages.
+fn option_name(field: &'static str) -> &'static str {
+    match field {
+        "options.positions" | "ltca.positions" => "--positions",
+        "options.fourier_order" => "--fourier-order",
+        "worn_cycles" => "--worn-cycles",
+        "ccx_timeout_s" => "--ccx-timeout-s",
+        "mesh.teeth" => "--teeth",
+        "mesh.density" => "--density",
+        "torques" => "--torque-nm",
+        "response.seconds" => "--seconds",
+        "response.transient_seconds" => "--transient-seconds",
+        "response.steps_per_mesh" | "motion.steps_per_mesh" => "--steps-per-mesh",
+        "motion.revolutions" => "--section-revolutions",
+        "motion.transient_revolutions" => "--section-transient-revolutions",
+        other => other,
     }
 }
 
 /// At most [`MAX_LIST`] values.
-pub fn list_len(option: &str, len: usize) -> Result<(), Error> {
-    if len > MAX_LIST {
-        return Err(command_line(format!(
-            "{option}: at most {MAX_LIST} values, got {len}"
-        )));
-    }
-    Ok(())
+pub fn list_len(option: &'static str, len: usize) -> Result<(), Error> {
+    crate::analysis::limits::check_list(option, len).map_err(refusal)
 }
 
 /// Estimated size of the two members' FE meshes.
@@ -211,19 +212,7 @@ pub fn check_mesh(
     bytes: impl Fn(&MeshEstimate) -> f64,
 ) -> Result<MeshEstimate, Error> {
     count("--teeth", teeth, 1, MAX_MESH_TEETH)?;
-    for (dir, v) in [
-        ("width", density.width),
-        ("height", density.height),
-        ("thickness", density.thickness),
-    ] {
-        if v > MAX_DENSITY_PER_DIRECTION {
-            return Err(command_line(format!(
-                "--density {}x{}x{}: {v} elements in the {dir} direction, above the cap of \
-                 {MAX_DENSITY_PER_DIRECTION}",
-                density.width, density.height, density.thickness
-            )));
-        }
-    }
+    check_density_cap("--density", density).map_err(refusal)?;
     let e = MeshEstimate::new(teeth, density);
     check_memory(
         &format!(
@@ -235,30 +224,10 @@ pub fn check_mesh(
     Ok(e)
 }
 
-/// Parses `--density` as typed (`WxHxT`), naming the option in errors.
-pub fn parse_density(s: &str) -> Result<MeshDensity, Error> {
-    s.parse::<MeshDensity>()
-        .map_err(|e| command_line(format!("--density {s}: {e}")))
-}
-
 /// `--teeth` of a loaded-contact command (`stiffness`, `ltca`, `cylindrical ltca`,
 /// `wear`, `rotor`): odd, so that the observed pair is in the middle, and at least 3,
 /// so that the neighbouring pairs that share the load are meshed (1 tooth gives a
 /// single-pair k_m); 0 means the command's automatic count where `zero_is_auto`.
 pub fn loaded_teeth(teeth: usize, zero_is_auto: bool) -> Result<(), Error> {
-    if zero_is_auto && teeth == 0 {
-        return Ok(());
-    }
-    if teeth < 3 || teeth.is_multiple_of(2) || teeth > MAX_MESH_TEETH {
-        return Err(command_line(format!(
-            "--teeth must be odd, from 3 to {MAX_MESH_TEETH} (the load-sharing neighbours of \
-             the middle pair are meshed){}, got {teeth}",
-            if zero_is_auto {
-                ", or 0 (automatic)"
-            } else {
-                ""
-            }
-        )));
-    }
-    Ok(())
+    crate::analysis::limits::check_loaded_teeth("--teeth", teeth, zero_is_auto).map_err(refusal)
 }

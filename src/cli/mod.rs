@@ -18,6 +18,7 @@ mod cylindrical_wear_report;
 mod face_ltca_report;
 mod hunting_report;
 pub mod limits;
+mod loaded_mesh;
 mod ltca_report;
 mod mesh_report;
 mod rotor_report;
@@ -152,79 +153,16 @@ pub enum IntegratorArg {
 /// deflection and the signal analysis' copies).
 const DYNAMICS_BYTES_PER_SAMPLE: f64 = 160.0;
 
-fn check_dynamics_args(args: &DynamicsArgs, pair: &GearPair) -> Result<(), Error> {
-    limits::list_len("--worn-cycles", args.worn_cycles.len())?;
-    limits::list_len("--torque-nm", args.torque_nm.len())?;
-    limits::real(
-        "--seconds",
-        args.seconds,
-        1e-3,
-        limits::MAX_DYNAMICS_SECONDS,
-        " s",
-    )?;
-    limits::real(
-        "--transient-seconds",
-        args.transient_seconds,
-        0.0,
-        limits::MAX_DYNAMICS_SECONDS,
-        " s",
-    )?;
-    limits::count(
-        "--steps-per-mesh",
-        args.steps_per_mesh,
-        8,
-        limits::MAX_STEPS_PER_MESH,
-    )?;
-    for c in &args.worn_cycles {
-        limits::real("--worn-cycles", *c, 0.0, limits::MAX_WEAR_CYCLES, " cycles")?;
-    }
-    limits::count(
-        "--section-revolutions",
-        args.section_revolutions,
-        4,
-        limits::MAX_SECTION_REVOLUTIONS,
-    )?;
-    limits::count(
-        "--section-transient-revolutions",
-        args.section_transient_revolutions,
-        0,
-        limits::MAX_SECTION_REVOLUTIONS,
-    )?;
-    // Two trajectories (Benettin) over the section's revolutions.
-    let section_steps = 2.0
-        * (args.section_revolutions + args.section_transient_revolutions) as f64
-        * f64::from(pair.pinion.teeth)
-        * args.steps_per_mesh as f64;
-    if section_steps > limits::MAX_DYNAMICS_STEPS {
-        return Err(limits::command_line(format!(
-            "--section-revolutions {} + --section-transient-revolutions {} at {} \
-             --steps-per-mesh ({} mesh periods a revolution, two trajectories) is \
-             {section_steps:.3e} integration steps per state, above the cap of {:.0e}",
-            args.section_revolutions,
-            args.section_transient_revolutions,
-            args.steps_per_mesh,
-            pair.pinion.teeth,
-            limits::MAX_DYNAMICS_STEPS
-        )));
-    }
+/// The memory of the recorded samples of every state.
+fn check_dynamics_memory(s: &DynamicsSettings, pair: &GearPair) -> Result<(), Error> {
     let f_mesh = pair.operating.pinion_speed_rpm / 60.0 * f64::from(pair.pinion.teeth);
-    let per_state = (args.seconds + args.transient_seconds) * f_mesh * args.steps_per_mesh as f64;
-    if per_state > limits::MAX_DYNAMICS_STEPS {
-        return Err(limits::command_line(format!(
-            "--seconds {} + --transient-seconds {} at {} --steps-per-mesh ({f_mesh:.0} Hz mesh \
-             frequency) is {per_state:.3e} integration steps per state, above the cap of {:.0e}",
-            args.seconds,
-            args.transient_seconds,
-            args.steps_per_mesh,
-            limits::MAX_DYNAMICS_STEPS
-        )));
-    }
-    let states = (args.worn_cycles.len() + args.torque_nm.len()).max(1) as f64;
-    let recorded = args.seconds * f_mesh * args.steps_per_mesh as f64;
+    let (seconds, steps_per_mesh) = (s.response.seconds, s.response.steps_per_mesh);
+    let states = (s.worn_cycles.len() + s.torques.len()).max(1) as f64;
+    let recorded = seconds * f_mesh * steps_per_mesh as f64;
     limits::check_memory(
         &format!(
-            "dynamics --seconds {} --steps-per-mesh {} ({:.3e} samples x {states} states)",
-            args.seconds, args.steps_per_mesh, recorded
+            "dynamics --seconds {seconds} --steps-per-mesh {steps_per_mesh} ({recorded:.3e} \
+             samples x {states} states)"
         ),
         recorded * states * DYNAMICS_BYTES_PER_SAMPLE,
     )
@@ -232,22 +170,18 @@ fn check_dynamics_args(args: &DynamicsArgs, pair: &GearPair) -> Result<(), Error
 
 fn run_dynamics_command(args: &DynamicsArgs) -> Result<(), Error> {
     let pair = load_pair(args.pair.as_deref())?;
-    check_dynamics_args(args, &pair)?;
     let drive = crate::analysis::options::FaceGearDrive::try_new(&pair)?;
     let mut s = DynamicsSettings::new(&drive);
-    if args
-        .worn_cycles
-        .iter()
-        .any(|c| !(c.is_finite() && *c >= 0.0))
-    {
-        return Err(Error::Check {
-            step: "command line",
-            reason: format!(
-                "--worn-cycles must be zero or positive, got {:?}",
-                args.worn_cycles
-            ),
-        });
-    }
+    s.worn_cycles = args.worn_cycles.clone();
+    s.torques = args.torque_nm.iter().map(|t| t * 1e3).collect();
+    s.response.seconds = args.seconds;
+    s.response.transient_seconds = args.transient_seconds;
+    s.response.steps_per_mesh = args.steps_per_mesh;
+    s.motion.steps_per_mesh = args.steps_per_mesh;
+    s.motion.revolutions = args.section_revolutions;
+    s.motion.transient_revolutions = args.section_transient_revolutions;
+    s.validate(&drive).map_err(limits::option_error)?;
+    check_dynamics_memory(&s, &pair)?;
     if args.torque_nm.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
         return Err(Error::Check {
             step: "command line",
@@ -257,14 +191,6 @@ fn run_dynamics_command(args: &DynamicsArgs) -> Result<(), Error> {
             ),
         });
     }
-    s.worn_cycles = args.worn_cycles.clone();
-    s.torques = args.torque_nm.iter().map(|t| t * 1e3).collect();
-    s.response.seconds = args.seconds;
-    s.response.transient_seconds = args.transient_seconds;
-    s.response.steps_per_mesh = args.steps_per_mesh;
-    s.motion.steps_per_mesh = args.steps_per_mesh;
-    s.motion.revolutions = args.section_revolutions;
-    s.motion.transient_revolutions = args.section_transient_revolutions;
     s.response.integrator = match args.integrator {
         IntegratorArg::Rk4 => crate::analysis::options::Integrator::Rk4,
         IntegratorArg::Dopri5 => crate::analysis::options::Integrator::Dopri5,

@@ -1,7 +1,8 @@
 //! `facegear stiffness`: its options; the stage and its files are
 //! [`crate::analysis::FaceGearStiffness`].
 
-use super::{create_dir, load_pair};
+use super::loaded_mesh::LoadedMeshArgs;
+use super::{create_dir, limits, load_pair};
 use crate::analysis::options::FaceGearDrive;
 use crate::error::Error;
 use std::path::PathBuf;
@@ -14,18 +15,8 @@ pub struct StiffnessArgs {
     /// Output folder (created if missing).
     #[arg(long, default_value = "out/stiffness")]
     pub out: PathBuf,
-    /// Mesh positions across one mesh cycle.
-    #[arg(long, default_value_t = 20)]
-    pub positions: usize,
-    /// Wear cycles of the worn flanks compared with the new ones (0: new only).
-    #[arg(long = "worn-cycles", default_value_t = 0.0)]
-    pub worn_cycles: f64,
-    /// Consecutive teeth per member.
-    #[arg(long, default_value_t = 5)]
-    pub teeth: usize,
-    /// Elements per tooth: face width x tooth height x tooth thickness (seed: 51x81x4).
-    #[arg(long, default_value = "51x81x4")]
-    pub density: String,
+    #[command(flatten)]
+    pub mesh: LoadedMeshArgs,
     /// Fourier order of the k_m(t) fit.
     #[arg(long = "fourier-order", default_value_t = 4)]
     pub fourier_order: usize,
@@ -41,54 +32,16 @@ pub use crate::analysis::{FaceGearStiffness as StiffnessReport, StiffnessSetting
 
 /// `facegear stiffness`.
 pub fn run_stiffness(args: &StiffnessArgs) -> Result<(), Error> {
-    use super::limits;
-    let density = limits::parse_density(&args.density)?;
-    limits::count(
-        "--positions",
-        args.positions,
-        2,
-        limits::MAX_STIFFNESS_POSITIONS,
-    )?;
-    limits::count(
-        "--fourier-order",
-        args.fourier_order,
-        0,
-        limits::MAX_FOURIER_ORDER,
-    )?;
-    if 2 * args.fourier_order + 1 > args.positions {
-        return Err(limits::command_line(format!(
-            "--fourier-order {} needs at least {} --positions (2 x order + 1), got {}",
-            args.fourier_order,
-            2 * args.fourier_order + 1,
-            args.positions
-        )));
-    }
-    limits::real(
-        "--worn-cycles",
-        args.worn_cycles,
-        0.0,
-        limits::MAX_WEAR_CYCLES,
-        " cycles",
-    )?;
-    limits::real(
-        "--ccx-timeout-s",
-        args.ccx_timeout_s,
-        1.0,
-        7.0 * 86400.0,
-        " s",
-    )?;
-    limits::loaded_teeth(args.teeth, false)?;
-    limits::check_mesh("stiffness", args.teeth, density, |e| e.factor_bytes())?;
     let pair = load_pair(args.pair.as_deref())?;
     let drive = FaceGearDrive::try_new(&pair)?;
-    let mut settings = StiffnessSettings::new(&drive);
-    settings.mesh.teeth = args.teeth;
-    settings.mesh.density = density;
+    let mut settings = args.mesh.apply(StiffnessSettings::new(&drive));
     settings.ccx_timeout_s = args.ccx_timeout_s;
-    settings.options.positions = args.positions;
     settings.options.fourier_order = args.fourier_order;
-    settings.worn_cycles = args.worn_cycles;
     settings.compare_ccx = args.compare_ccx;
+    settings.validate().map_err(limits::option_error)?;
+    limits::check_mesh("stiffness", args.mesh.teeth, args.mesh.density, |e| {
+        e.factor_bytes()
+    })?;
     let report = super::with_progress("stiffness", |progress| {
         StiffnessReport::compute(&drive, &settings, None, progress)
     })?;

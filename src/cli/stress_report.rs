@@ -7,9 +7,10 @@
 //! fillet) of every meshed tooth and the largest contact pressure
 //! ([`crate::analysis::FaceGearStress`], whose module doc lists the files and keys).
 
-use super::{create_dir, load_pair};
+use super::loaded_mesh::LoadedMeshArgs;
+use super::{create_dir, limits, load_pair};
+use crate::analysis::FaceGearStress;
 use crate::analysis::options::FaceGearDrive;
-use crate::analysis::{FaceGearStress, StiffnessSettings};
 use crate::error::Error;
 use std::path::PathBuf;
 
@@ -21,48 +22,19 @@ pub struct StressArgs {
     /// Output folder (created if missing).
     #[arg(long, default_value = "out/stress")]
     pub out: PathBuf,
-    /// Mesh positions across one mesh cycle.
-    #[arg(long, default_value_t = 20)]
-    pub positions: usize,
-    /// Wear cycles of the worn flanks compared with the new ones (0: new only).
-    #[arg(long = "worn-cycles", default_value_t = 15e7)]
-    pub worn_cycles: f64,
-    /// Consecutive teeth per member.
-    #[arg(long, default_value_t = 5)]
-    pub teeth: usize,
-    /// Elements per tooth: face width x tooth height x tooth thickness (the default of
-    /// `facegear stiffness`).
-    #[arg(long, default_value = "51x81x4")]
-    pub density: String,
+    #[command(flatten)]
+    pub mesh: LoadedMeshArgs,
 }
 
 /// `facegear stress`.
 pub fn run(args: &StressArgs) -> Result<(), Error> {
-    use super::limits;
-    let density = limits::parse_density(&args.density)?;
-    limits::count(
-        "--positions",
-        args.positions,
-        2,
-        limits::MAX_STIFFNESS_POSITIONS,
-    )?;
-    limits::real(
-        "--worn-cycles",
-        args.worn_cycles,
-        0.0,
-        limits::MAX_WEAR_CYCLES,
-        " cycles",
-    )?;
-    limits::loaded_teeth(args.teeth, false)?;
-    limits::check_mesh("stress", args.teeth, density, |e| e.factor_bytes())?;
     let pair = load_pair(args.pair.as_deref())?;
     let drive = FaceGearDrive::try_new(&pair)?;
-    let mut settings = StiffnessSettings::new(&drive);
-    settings.mesh.teeth = args.teeth;
-    settings.mesh.density = density;
-    settings.options.positions = args.positions;
-    settings.options.fourier_order = settings.options.fourier_order.min((args.positions - 1) / 2);
-    settings.worn_cycles = args.worn_cycles;
+    let settings = args.mesh.apply(FaceGearStress::settings(&drive));
+    FaceGearStress::validate(&settings).map_err(limits::option_error)?;
+    limits::check_mesh("stress", args.mesh.teeth, args.mesh.density, |e| {
+        e.factor_bytes()
+    })?;
     let report = super::with_progress("stress", |progress| {
         FaceGearStress::compute(&drive, &settings, None, progress)
     })?;

@@ -1,0 +1,477 @@
+//! Checks of a stage's settings made before any work ([`StiffnessSettings::validate`],
+//! [`super::FaceGearStress::validate`], [`LoadedContactOptions::validate`],
+//! [`DynamicsSettings::validate`]): counts, reals and list lengths inside the ranges
+//! that have a use, the Fourier order carried by the positions ($2J + 1 \le K$), an odd
+//! number of loaded teeth (the observed pair in the middle with its load-sharing
+//! neighbours), the elements per tooth under a cap per direction, and the integration
+//! steps of one dynamics state (recorded plus transient time at the mesh frequency
+//! $f_m = n_1 z_1 / 60$, or revolutions times $z_1$ mesh periods, times the steps a
+//! mesh period) under a cap. Every refusal ([`SettingError`]) names the field, its value
+//! and the limit.
+
+use super::{DynamicsSettings, LoadedContactOptions, StiffnessSettings};
+use crate::geometry::FaceGearDrive;
+use crate::mesh::{MeshDensity, MeshOptions};
+
+/// Most positions over a mesh cycle of the loaded-contact stages.
+pub const MAX_STIFFNESS_POSITIONS: usize = crate::ltca::options::MAX_POSITIONS;
+/// Largest Fourier order of the $k_m(t)$ fit.
+pub const MAX_FOURIER_ORDER: usize = 64;
+/// Most teeth per member of an FE mesh.
+pub const MAX_MESH_TEETH: usize = 15;
+/// Most elements per tooth in any direction of a mesh density.
+pub const MAX_DENSITY_PER_DIRECTION: usize = 1000;
+/// Most wear cycles (pinion revolutions).
+pub const MAX_WEAR_CYCLES: f64 = 1e11;
+/// Most values of a list setting (wear states, torques).
+pub const MAX_LIST: usize = 100;
+/// Longest recorded and transient time of a dynamic response (s).
+pub const MAX_DYNAMICS_SECONDS: f64 = 10.0;
+/// Most recorded or transient revolutions of the motion analysis.
+pub const MAX_SECTION_REVOLUTIONS: usize = 10_000;
+/// Most integration steps a mesh period.
+pub const MAX_STEPS_PER_MESH: usize = 5000;
+/// Most integration steps of one dynamics state (recorded + transient).
+pub const MAX_DYNAMICS_STEPS: f64 = 2e7;
+/// Range of the wall-time limit of a CalculiX run (s): one second to a week.
+pub const CCX_TIMEOUT_RANGE_S: (f64, f64) = (1.0, 7.0 * 86400.0);
+
+/// A setting outside its limit; `field` names it as the settings do
+/// (`options.positions`, `mesh.teeth`, ...) or as [`SettingError::renamed`] made it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SettingError {
+    /// A count outside `min..=max`.
+    #[error("{field} must be between {min} and {max}, got {value}")]
+    Count {
+        field: &'static str,
+        value: usize,
+        min: usize,
+        max: usize,
+    },
+    /// A real outside `min..=max` or not finite; `unit` follows the numbers.
+    #[error(
+        "{field} must be a finite number between {} and {}{unit}, got {value}",
+        plain(*min),
+        plain(*max)
+    )]
+    Real {
+        field: &'static str,
+        value: f64,
+        min: f64,
+        max: f64,
+        unit: &'static str,
+    },
+    /// Loaded teeth that are even, fewer than 3 or more than `max` (and not 0 where
+    /// `zero_is_auto`: 0 asks for the stage's automatic count).
+    #[error(
+        "{field} must be odd, from 3 to {max} (the load-sharing neighbours of the middle \
+         pair are meshed){}, got {value}",
+        if *zero_is_auto { ", or 0 (automatic)" } else { "" }
+    )]
+    LoadedTeeth {
+        field: &'static str,
+        value: usize,
+        max: usize,
+        zero_is_auto: bool,
+    },
+    /// A Fourier order `value` that the `got` positions (field `positions`) do not
+    /// carry: it needs `needed` = 2 x order + 1.
+    #[error("{field} {value} needs at least {needed} {positions} (2 x order + 1), got {got}")]
+    FourierOrder {
+        field: &'static str,
+        value: usize,
+        positions: &'static str,
+        needed: usize,
+        got: usize,
+    },
+    /// A list with more than `max` values.
+    #[error("{field}: at most {max} values, got {len}")]
+    ListLength {
+        field: &'static str,
+        len: usize,
+        max: usize,
+    },
+    /// A run of `steps` integration steps per state, above `cap`: `recorded` plus
+    /// `transient` (fields, with their values) at `steps_per_mesh` steps a mesh period
+    /// (`detail`: how the steps follow from them).
+    #[error(
+        "{recorded} {recorded_value} + {transient} {transient_value} at \
+         {steps_per_mesh_value} {steps_per_mesh} ({detail}) is {steps:.3e} integration \
+         steps per state, above the cap of {cap:.0e}"
+    )]
+    IntegrationSteps {
+        recorded: &'static str,
+        recorded_value: f64,
+        transient: &'static str,
+        transient_value: f64,
+        steps_per_mesh: &'static str,
+        steps_per_mesh_value: usize,
+        detail: String,
+        steps: f64,
+        cap: f64,
+    },
+    /// A mesh density with `value` elements in `direction`, above `max`.
+    #[error(
+        "{field} {}x{}x{}: {value} elements in the {direction} direction, above the cap \
+         of {max}",
+        density.width,
+        density.height,
+        density.thickness
+    )]
+    DensityCap {
+        field: &'static str,
+        density: MeshDensity,
+        direction: &'static str,
+        value: usize,
+        max: usize,
+    },
+}
+
+/// A limit as a user writes it: `0`, `400`, `0.5`, `1e11`.
+fn plain(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+impl SettingError {
+    /// The same error with every field name passed through `name` (a caller's names
+    /// for the settings, e.g. the command line's options).
+    pub fn renamed(self, name: impl Fn(&'static str) -> &'static str) -> Self {
+        use SettingError::*;
+        match self {
+            Count {
+                field,
+                value,
+                min,
+                max,
+            } => Count {
+                field: name(field),
+                value,
+                min,
+                max,
+            },
+            Real {
+                field,
+                value,
+                min,
+                max,
+                unit,
+            } => Real {
+                field: name(field),
+                value,
+                min,
+                max,
+                unit,
+            },
+            LoadedTeeth {
+                field,
+                value,
+                max,
+                zero_is_auto,
+            } => LoadedTeeth {
+                field: name(field),
+                value,
+                max,
+                zero_is_auto,
+            },
+            FourierOrder {
+                field,
+                value,
+                positions,
+                needed,
+                got,
+            } => FourierOrder {
+                field: name(field),
+                value,
+                positions: name(positions),
+                needed,
+                got,
+            },
+            ListLength { field, len, max } => ListLength {
+                field: name(field),
+                len,
+                max,
+            },
+            IntegrationSteps {
+                recorded,
+                recorded_value,
+                transient,
+                transient_value,
+                steps_per_mesh,
+                steps_per_mesh_value,
+                detail,
+                steps,
+                cap,
+            } => IntegrationSteps {
+                recorded: name(recorded),
+                recorded_value,
+                transient: name(transient),
+                transient_value,
+                steps_per_mesh: name(steps_per_mesh),
+                steps_per_mesh_value,
+                detail,
+                steps,
+                cap,
+            },
+            DensityCap {
+                field,
+                density,
+                direction,
+                value,
+                max,
+            } => DensityCap {
+                field: name(field),
+                density,
+                direction,
+                value,
+                max,
+            },
+        }
+    }
+}
+
+/// `min <= value <= max` for a count.
+pub fn check_count(
+    field: &'static str,
+    value: usize,
+    min: usize,
+    max: usize,
+) -> Result<(), SettingError> {
+    if value < min || value > max {
+        return Err(SettingError::Count {
+            field,
+            value,
+            min,
+            max,
+        });
+    }
+    Ok(())
+}
+
+/// `min <= value <= max` (finite) for a real; `unit` follows the numbers in the
+/// message.
+pub fn check_real(
+    field: &'static str,
+    value: f64,
+    (min, max): (f64, f64),
+    unit: &'static str,
+) -> Result<(), SettingError> {
+    if !(value.is_finite() && value >= min && value <= max) {
+        return Err(SettingError::Real {
+            field,
+            value,
+            min,
+            max,
+            unit,
+        });
+    }
+    Ok(())
+}
+
+/// Loaded teeth: odd, from 3 to [`MAX_MESH_TEETH`], so that the observed pair is in
+/// the middle and the neighbouring pairs that share the load are meshed (1 tooth gives
+/// a single-pair $k_m$); 0 passes where `zero_is_auto` (the stage's automatic count).
+pub fn check_loaded_teeth(
+    field: &'static str,
+    teeth: usize,
+    zero_is_auto: bool,
+) -> Result<(), SettingError> {
+    if zero_is_auto && teeth == 0 {
+        return Ok(());
+    }
+    if teeth < 3 || teeth.is_multiple_of(2) || teeth > MAX_MESH_TEETH {
+        return Err(SettingError::LoadedTeeth {
+            field,
+            value: teeth,
+            max: MAX_MESH_TEETH,
+            zero_is_auto,
+        });
+    }
+    Ok(())
+}
+
+/// At most [`MAX_DENSITY_PER_DIRECTION`] elements per tooth in each direction.
+pub fn check_density_cap(field: &'static str, density: MeshDensity) -> Result<(), SettingError> {
+    for (direction, value) in [
+        ("width", density.width),
+        ("height", density.height),
+        ("thickness", density.thickness),
+    ] {
+        if value > MAX_DENSITY_PER_DIRECTION {
+            return Err(SettingError::DensityCap {
+                field,
+                density,
+                direction,
+                value,
+                max: MAX_DENSITY_PER_DIRECTION,
+            });
+        }
+    }
+    Ok(())
+}
+
+impl StiffnessSettings {
+    /// Checks the settings against their limits (module doc), in the order positions,
+    /// Fourier order, ccx time limit, worn cycles, teeth, density.
+    pub fn validate(&self) -> Result<(), SettingError> {
+        let positions = self.options.positions;
+        let order = self.options.fourier_order;
+        check_count("options.positions", positions, 2, MAX_STIFFNESS_POSITIONS)?;
+        check_count("options.fourier_order", order, 0, MAX_FOURIER_ORDER)?;
+        if 2 * order + 1 > positions {
+            return Err(SettingError::FourierOrder {
+                field: "options.fourier_order",
+                value: order,
+                positions: "options.positions",
+                needed: 2 * order + 1,
+                got: positions,
+            });
+        }
+        check_real(
+            "ccx_timeout_s",
+            self.ccx_timeout_s,
+            CCX_TIMEOUT_RANGE_S,
+            " s",
+        )?;
+        check_worn_mesh(self.worn_cycles, &self.mesh)
+    }
+
+    /// The same settings with the Fourier order lowered to the largest the positions
+    /// carry, $(K - 1)/2$ (for a stage that reports no fit).
+    pub fn with_fit_order_of_positions(&self) -> Self {
+        let mut s = self.clone();
+        let carried = s.options.positions.saturating_sub(1) / 2;
+        s.options.fourier_order = s.options.fourier_order.min(carried);
+        s
+    }
+}
+
+/// The worn cycles (0 to [`MAX_WEAR_CYCLES`]), the loaded teeth and the density cap of
+/// a loaded-mesh stage (fields `worn_cycles`, `mesh.teeth`, `mesh.density`).
+fn check_worn_mesh(worn_cycles: f64, mesh: &MeshOptions) -> Result<(), SettingError> {
+    check_real(
+        "worn_cycles",
+        worn_cycles,
+        (0.0, MAX_WEAR_CYCLES),
+        " cycles",
+    )?;
+    check_loaded_teeth("mesh.teeth", mesh.teeth, false)?;
+    check_density_cap("mesh.density", mesh.density)
+}
+
+/// At most [`MAX_LIST`] values.
+pub fn check_list(field: &'static str, len: usize) -> Result<(), SettingError> {
+    if len > MAX_LIST {
+        return Err(SettingError::ListLength {
+            field,
+            len,
+            max: MAX_LIST,
+        });
+    }
+    Ok(())
+}
+
+impl LoadedContactOptions {
+    /// Checks the positions, the worn cycles, the loaded teeth and the density cap
+    /// (module doc).
+    pub fn validate(&self) -> Result<(), SettingError> {
+        check_count(
+            "ltca.positions",
+            self.ltca.positions,
+            2,
+            MAX_STIFFNESS_POSITIONS,
+        )?;
+        check_worn_mesh(self.worn_cycles, &self.mesh)
+    }
+}
+
+impl DynamicsSettings {
+    /// Checks the lists, times, step counts and revolutions, and the integration steps
+    /// per state at the mesh frequency of `drive` (the motion analysis runs two
+    /// trajectories, Benettin's method, over its revolutions).
+    pub fn validate(&self, drive: &FaceGearDrive) -> Result<(), SettingError> {
+        let (r, m) = (&self.response, &self.motion);
+        check_list("worn_cycles", self.worn_cycles.len())?;
+        check_list("torques", self.torques.len())?;
+        let seconds = (1e-3, MAX_DYNAMICS_SECONDS);
+        check_real("response.seconds", r.seconds, seconds, " s")?;
+        let transient = (0.0, MAX_DYNAMICS_SECONDS);
+        check_real(
+            "response.transient_seconds",
+            r.transient_seconds,
+            transient,
+            " s",
+        )?;
+        check_count(
+            "response.steps_per_mesh",
+            r.steps_per_mesh,
+            8,
+            MAX_STEPS_PER_MESH,
+        )?;
+        check_count(
+            "motion.steps_per_mesh",
+            m.steps_per_mesh,
+            8,
+            MAX_STEPS_PER_MESH,
+        )?;
+        for c in &self.worn_cycles {
+            check_real("worn_cycles", *c, (0.0, MAX_WEAR_CYCLES), " cycles")?;
+        }
+        let revolutions = MAX_SECTION_REVOLUTIONS;
+        check_count("motion.revolutions", m.revolutions, 4, revolutions)?;
+        check_count(
+            "motion.transient_revolutions",
+            m.transient_revolutions,
+            0,
+            revolutions,
+        )?;
+        let pair = &drive.pair;
+        type Field<T> = (&'static str, T);
+        let steps =
+            |recorded: Field<f64>, transient: Field<f64>, per_mesh: Field<usize>, detail, n| {
+                if n > MAX_DYNAMICS_STEPS {
+                    return Err(SettingError::IntegrationSteps {
+                        recorded: recorded.0,
+                        recorded_value: recorded.1,
+                        transient: transient.0,
+                        transient_value: transient.1,
+                        steps_per_mesh: per_mesh.0,
+                        steps_per_mesh_value: per_mesh.1,
+                        detail,
+                        steps: n,
+                        cap: MAX_DYNAMICS_STEPS,
+                    });
+                }
+                Ok(())
+            };
+        let section_steps = 2.0
+            * (m.revolutions + m.transient_revolutions) as f64
+            * f64::from(pair.pinion.teeth)
+            * m.steps_per_mesh as f64;
+        steps(
+            ("motion.revolutions", m.revolutions as f64),
+            (
+                "motion.transient_revolutions",
+                m.transient_revolutions as f64,
+            ),
+            ("motion.steps_per_mesh", m.steps_per_mesh),
+            format!(
+                "{} mesh periods a revolution, two trajectories",
+                pair.pinion.teeth
+            ),
+            section_steps,
+        )?;
+        let f_mesh = pair.operating.pinion_speed_rpm / 60.0 * f64::from(pair.pinion.teeth);
+        let per_state = (r.seconds + r.transient_seconds) * f_mesh * r.steps_per_mesh as f64;
+        steps(
+            ("response.seconds", r.seconds),
+            ("response.transient_seconds", r.transient_seconds),
+            ("response.steps_per_mesh", r.steps_per_mesh),
+            format!("{f_mesh:.0} Hz mesh frequency"),
+            per_state,
+        )
+    }
+}
