@@ -11,6 +11,12 @@
 //!   (`--nocapture`) and checked: deck variants (NLGEOM off, the linear law's tension at
 //!   large clearance) move ccx's k_m by under 1 %; at 8x14x2 the native candidate points
 //!   per pinion face (1, 2, 4 per edge) move the native k_m by more than the difference.
+//! - `calculix_refinement_study` (by hand, 15 min; not in `.ci/run`): the refinement
+//!   family 8x14x2, 12x21x3, 16x28x4 against `tests/reference/stiffness_calculix_refinement.json`;
+//!   `refinement_reference_holds_its_native_values_and_findings` (every run, no ccx)
+//!   recomputes its native values and checks its findings: the difference falls from
+//!   -3.1 %/-4.3 % to -2.3 % at 16x28x4 and the Richardson limits of both (observed
+//!   orders 5.4 native, 1.8 ccx) differ by +1.8 %.
 
 mod common_stiffness;
 
@@ -339,27 +345,90 @@ fn richardson_recovers_a_known_limit() {
     assert!(richardson(h, [1.0, 2.0, 1.5]).is_none());
 }
 
-/// The refinement family 8x14x2, 12x21x3, 16x28x4 (every direction refined by 1.5 and
-/// 4/3): native and ccx k_m at each, both extrapolated by [`richardson`].
+const REFINEMENT: &str = "tests/reference/stiffness_calculix_refinement.json";
+
+/// The refinement family of [`REFINEMENT`]: 8x14x2, 12x21x3, 16x28x4 (every direction
+/// refined by 1.5, then 4/3).
+const FAMILY: [(usize, usize, usize); 3] = [(8, 14, 2), (12, 21, 3), (16, 28, 4)];
+
+fn reference_list(v: &Value, key: &str) -> [f64; 3] {
+    let a = v[key].as_array().expect(key);
+    [0, 1, 2].map(|i| a[i].as_f64().expect("number"))
+}
+
+/// Native and ccx k_m at the three densities of [`FAMILY`], both extrapolated by
+/// [`richardson`]; with `FACEGEAR_WRITE_REFERENCE` the numbers are printed for
+/// [`REFINEMENT`], otherwise checked against it (0.5 %). Excluded from `.ci/run` (15 min
+/// of ccx); its native half is checked in every run by
+/// `refinement_reference_holds_its_native_values_and_findings`.
 #[test]
 #[ignore = "runs CalculiX (ccx) on three densities, the finest for minutes"]
 fn calculix_refinement_study() {
-    let family = [(8, 14, 2), (12, 21, 3), (16, 28, 4)];
-    let mut runs = Vec::new();
-    for &(w, h, t) in &family {
+    let reference: Value =
+        serde_json::from_str(&std::fs::read_to_string(REFINEMENT).expect("reference"))
+            .expect("json");
+    let (then_native, then_ccx) = (
+        reference_list(&reference, "native_km_n_per_mm"),
+        reference_list(&reference, "ccx_km_n_per_mm"),
+    );
+    for (i, &(w, h, t)) in FAMILY.iter().enumerate() {
         let t0 = std::time::Instant::now();
         let r = native_and_ccx(w, h, t);
         eprintln!(
-            "{w}x{h}x{t}: native {:.5e} ccx {:.5e} N/mm ({:+.4}) in {:.0} s",
+            "{w}x{h}x{t}: native {:.6e} ccx {:.6e} N/mm ({:+.4}) in {:.0} s",
             r[0],
             r[1],
             r[0] / r[1] - 1.0,
             t0.elapsed().as_secs_f64()
         );
-        runs.push(r);
+        if std::env::var_os("FACEGEAR_WRITE_REFERENCE").is_none() {
+            assert!(
+                (r[0] / then_native[i] - 1.0).abs() < 5e-3,
+                "native at {w}x{h}x{t}"
+            );
+            assert!(
+                (r[1] / then_ccx[i] - 1.0).abs() < 5e-3,
+                "ccx at {w}x{h}x{t}"
+            );
+        }
     }
-    let h = family.map(|(w, _, _)| 1.0 / w as f64);
-    let native = richardson(h, [runs[0][0], runs[1][0], runs[2][0]]);
-    let ccx = richardson(h, [runs[0][1], runs[1][1], runs[2][1]]);
-    eprintln!("extrapolated: native {native:?}, ccx {ccx:?}");
+}
+
+/// The committed refinement study: the native k_m at the two coarser densities
+/// recomputed (no ccx) within 0.5 %, and its findings: the native and ccx sequences
+/// both fall monotonically, their difference is smallest at the finest density, and
+/// the Richardson limits of both lie within 2 % of each other (1.8 %: the 1 % the
+/// issue asks for is not reached; the native's observed order, 5.4 against ccx's 1.8,
+/// says its sequence is not yet asymptotic).
+#[test]
+fn refinement_reference_holds_its_native_values_and_findings() {
+    let reference: Value =
+        serde_json::from_str(&std::fs::read_to_string(REFINEMENT).expect("reference"))
+            .expect("json");
+    let native = reference_list(&reference, "native_km_n_per_mm");
+    let ccx = reference_list(&reference, "ccx_km_n_per_mm");
+    for (i, &(w, h, t)) in FAMILY.iter().take(2).enumerate() {
+        let su = Setup::new(w, h, t);
+        let km = su.native(2).mesh_stiffness(ccx_like(&su.d).torque);
+        assert!(
+            (km / native[i] - 1.0).abs() < 5e-3,
+            "{w}x{h}x{t}: native {km} now, {} committed",
+            native[i]
+        );
+    }
+    let diff: Vec<f64> = (0..3).map(|i| native[i] / ccx[i] - 1.0).collect();
+    assert!(native[0] > native[1] && native[1] > native[2]);
+    assert!(ccx[0] > ccx[1] && ccx[1] > ccx[2]);
+    assert!(
+        diff[2].abs() < diff[0].abs() && diff[2].abs() < diff[1].abs(),
+        "{diff:?}"
+    );
+    let h = FAMILY.map(|(w, _, _)| 1.0 / w as f64);
+    let (n0, pn) = richardson(h, native).expect("native converges");
+    let (c0, pc) = richardson(h, ccx).expect("ccx converges");
+    eprintln!(
+        "Richardson: native {n0:.5e} (order {pn:.2}), ccx {c0:.5e} (order {pc:.2}), {:+.4}",
+        n0 / c0 - 1.0
+    );
+    assert!((n0 / c0 - 1.0).abs() < 0.02, "{n0} vs {c0}");
 }
