@@ -25,6 +25,10 @@
 //!   the reference position. The reference face-gear tooth is centred on the plane
 //!   $x_2 = 0$ and lies at $y_2 > 0$; its pitch plane (90 deg) is $z_2 = -r_{ps}$.
 //!
+//! ## Sources
+//! [`sources`] names the seed papers ("seed 00N" in the module docs) and gives the
+//! published works the modules cite in full.
+//!
 //! ## Layout
 //! Modules in dependency order: [`math`] -> [`gear_data`] -> [`geometry`] ->
 //! [`contact`] (Hertz) -> [`tca`] -> [`wear`] -> [`mesh`] -> [`io`] -> [`fe`] ->
@@ -53,6 +57,7 @@ pub mod mesh;
 pub mod ode;
 pub mod rotor;
 pub mod signal;
+pub mod sources;
 pub mod stiffness;
 pub mod tca;
 pub mod wear;
