@@ -293,26 +293,30 @@ struct FactorContext {
 }
 
 impl FactorContext {
-    /// The member's model, assembled and factored if it is not held.
-    fn factored<'b>(&mut self, body: &'b mut Body<'_>) -> Result<&'b MemberModel, StiffnessError> {
-        if body.model.is_none() {
-            let t = Instant::now();
-            let model = PhasePeaks::measure(&mut self.memory.factor_mb, || {
-                MemberModel::from_mesh(body.mesh, &self.material, self.element)
-            })?;
-            self.factor_seconds += t.elapsed().as_secs_f64();
-            body.equations = model.equations();
-            body.nnz_l = model.cholesky.nnz_l();
-            body.factorizations += 1;
-            body.model = Some(model);
-        }
-        body.model.as_ref().ok_or(StiffnessError::InvalidOption {
-            field: "member model",
-            reason: "the factorization left no model".into(),
-        })
+    /// Assembles and factors the member (a factor phase).
+    fn factor(&mut self, body: &mut Body<'_>) -> Result<MemberModel, StiffnessError> {
+        let t = Instant::now();
+        let model = PhasePeaks::measure(&mut self.memory.factor_mb, || {
+            MemberModel::from_mesh(body.mesh, &self.material, self.element)
+        })?;
+        self.factor_seconds += t.elapsed().as_secs_f64();
+        body.equations = model.equations();
+        body.nnz_l = model.cholesky.nnz_l();
+        body.factorizations += 1;
+        Ok(model)
     }
 
-    /// Adds the compliance of the `wanted` flank nodes to the member's pool.
+    /// The member's model, assembled and factored if it is not held (then held).
+    fn factored<'b>(&mut self, body: &'b mut Body<'_>) -> Result<&'b MemberModel, StiffnessError> {
+        let model = match body.model.take() {
+            Some(model) => model,
+            None => self.factor(body)?,
+        };
+        Ok(body.model.insert(model))
+    }
+
+    /// Adds the compliance of the `wanted` flank nodes to the member's pool; with
+    /// [`FactorRetention::Release`] the factor is dropped afterwards.
     fn ensure(
         &mut self,
         body: &mut Body<'_>,
@@ -331,21 +335,21 @@ impl FactorContext {
             };
             wanted = held.into_iter().chain(wanted).collect();
         }
-        self.factored(body)?;
-        let t = Instant::now();
-        let (model, pool) = (&body.model, &mut body.pool);
-        let Some(model) = model.as_ref() else {
-            return Ok(());
+        let model = match body.model.take() {
+            Some(model) => model,
+            None => self.factor(body)?,
         };
-        PhasePeaks::measure(&mut self.memory.condensation_mb, || {
-            pool.ensure(model, wanted)
-        })?;
+        let t = Instant::now();
+        let pool = &mut body.pool;
+        let added = PhasePeaks::measure(&mut self.memory.condensation_mb, || {
+            pool.ensure(&model, wanted)
+        });
         self.solve_seconds += t.elapsed().as_secs_f64();
-        if self.retention == FactorRetention::Release {
-            body.model = None;
-            body.pool.condenser = None;
+        match self.retention {
+            FactorRetention::Keep => body.model = Some(model),
+            FactorRetention::Release => body.pool.condenser = None,
         }
-        Ok(())
+        added
     }
 }
 
@@ -439,17 +443,11 @@ impl<'a> ContactModel<'a> {
         }
     }
 
-    /// Both FE models (pinion, face gear), factored if needed.
+    /// Both FE models (pinion, face gear), factored if needed (then held).
     pub fn models(&mut self) -> Result<(&MemberModel, &MemberModel), StiffnessError> {
-        self.context.factored(&mut self.pinion)?;
-        self.context.factored(&mut self.face_gear)?;
-        match (&self.pinion.model, &self.face_gear.model) {
-            (Some(p), Some(g)) => Ok((p, g)),
-            _ => Err(StiffnessError::InvalidOption {
-                field: "member model",
-                reason: "the factorization left no model".into(),
-            }),
-        }
+        let pinion = self.context.factored(&mut self.pinion)?;
+        let face_gear = self.context.factored(&mut self.face_gear)?;
+        Ok((pinion, face_gear))
     }
 
     /// Assembly and factorization time of the members so far (s).
