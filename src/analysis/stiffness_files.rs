@@ -3,7 +3,8 @@
 //!
 //! Both members are meshed (new flanks, and worn after `N` cycles of the staged wear
 //! model when `--worn-cycles` is given), factored and condensed one after the other
-//! (the factor released before the next member's), and the loaded contact is
+//! (the factor released before the next member's; both kept with `--compare-ccx`,
+//! which solves position 0 again), and the loaded contact is
 //! solved by influence coefficients at `K` positions over a mesh cycle
 //! ([`crate::stiffness`]); $k_m(t)$ and its Fourier series are written as
 //! `stiffness.csv`, `stiffness.png` and `summary.json` (`positions`,
