@@ -102,16 +102,9 @@ pub struct FaceGearStiffness {
     pub peak_memory_mb: f64,
 }
 
-/// Peak resident memory of the process (MB), from `/proc/self/status` (0 where absent).
+/// Peak resident memory of the process (MB): [`crate::fe::memory::peak_mb`].
 pub fn peak_memory_mb() -> f64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
-        })
-        .map_or(0.0, |kb| kb / 1024.0)
+    crate::fe::memory::peak_mb()
 }
 
 #[allow(clippy::too_many_arguments)]
