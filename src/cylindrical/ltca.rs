@@ -813,14 +813,18 @@ impl SpurContactModel {
             g.pool.ensure(&g.model, wanted)?;
         }
         let m = cands.len();
+        let slots: Vec<[[usize; 4]; 2]> = cands
+            .iter()
+            .map(|c| [0, 1].map(|k| self.gears[k].pool.slots(&c.nodes[k])))
+            .collect();
         let mut a = DMatrix::zeros(m, m);
         for i in 0..m {
             for j in i..m {
                 let v: f64 = (0..2)
                     .map(|k| {
                         self.gears[k].pool.between(
-                            (&cands[i].nodes[k], &cands[i].weights[k]),
-                            (&cands[j].nodes[k], &cands[j].weights[k]),
+                            (&slots[i][k], &cands[i].weights[k]),
+                            (&slots[j][k], &cands[j].weights[k]),
                         )
                     })
                     .sum();

@@ -25,7 +25,7 @@
 //! bordered system $[-(\lambda_c+\lambda_b)\ I; I^\top\ 0]$ is this equality problem with
 //! $\theta h_i$ as the common approach $\delta_s$.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 use super::StiffnessError;
 use crate::contact::constrained_cg::equality_solve;
@@ -145,17 +145,26 @@ pub fn solve_contact(
     })
 }
 
+/// $g_i = g^0_i - \theta h_i + (AF)_i$. Most forces are zero (open points), so $AF$ is
+/// summed over the loaded columns only, in ascending column order as a dense
+/// column-major product sums them: the same values, in $O(m\,|S|)$ instead of $O(m^2)$.
 fn gaps_of(a: &DMatrix<f64>, g0: &[f64], h: &[f64], f: &[f64], theta: f64) -> Vec<f64> {
-    let fv = DVector::from_column_slice(f);
-    let af = a * fv;
-    (0..g0.len())
-        .map(|i| g0[i] - theta * h[i] + af[i])
-        .collect()
+    let m = g0.len();
+    let mut af = vec![0.0; m];
+    for (column, &fj) in a.as_slice().chunks_exact(m).zip(f) {
+        if fj != 0.0 {
+            for (s, aij) in af.iter_mut().zip(column) {
+                *s += aij * fj;
+            }
+        }
+    }
+    (0..m).map(|i| g0[i] - theta * h[i] + af[i]).collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::DVector;
 
     /// Two uncoupled springs at gaps 0 and g with unit levers: the second touches only
     /// when the load exceeds g / c1, after which the load splits in closed form.
@@ -194,6 +203,31 @@ mod tests {
             );
         }
         assert!(s.forces[0] > 0.0 && s.forces[1] > 0.0 && s.forces[2] == 0.0);
+    }
+
+    /// The loaded-column sum of `gaps_of` against nalgebra's dense product: the same
+    /// values bit for bit, with zeros at most of the forces.
+    #[test]
+    fn loaded_column_gaps_equal_the_dense_product() {
+        let m = 37;
+        let a = DMatrix::from_fn(m, m, |i, j| {
+            1.0 / (1.0 + (i as f64 - j as f64).abs()) + if i == j { 3.0 } else { 0.0 }
+        });
+        let g0: Vec<f64> = (0..m).map(|i| (i as f64 * 0.37).sin() * 1e-2).collect();
+        let h: Vec<f64> = (0..m).map(|i| 30.0 + (i % 5) as f64).collect();
+        let f: Vec<f64> = (0..m)
+            .map(|i| {
+                if i % 3 == 1 {
+                    10.0 + (i as f64).sqrt()
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let theta = 1.3e-4;
+        let dense = &a * DVector::from_column_slice(&f);
+        let expected: Vec<f64> = (0..m).map(|i| g0[i] - theta * h[i] + dense[i]).collect();
+        assert_eq!(gaps_of(&a, &g0, &h, &f, theta), expected);
     }
 
     #[test]

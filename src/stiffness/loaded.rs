@@ -224,13 +224,19 @@ impl CompliancePool {
         self.c[(r, c)]
     }
 
-    /// $\sum_{a,b} w_a w_b C_{ab}$ between two points spread over nodes.
+    /// The slots of a point's four nodes (all [`Self::ensure`]d), looked up once per
+    /// point so that the $m^2$ pairs of an influence matrix index the pool directly.
+    pub(crate) fn slots(&self, nodes: &[usize; 4]) -> [usize; 4] {
+        nodes.map(|n| self.index[&n])
+    }
+
+    /// $\sum_{a,b} w_a w_b C_{ab}$ between two points spread over the nodes in the
+    /// slots `i.0` and `j.0` ([`Self::slots`]) with the weights `i.1`, `j.1`.
     pub(crate) fn between(&self, i: (&[usize; 4], &[f64; 4]), j: (&[usize; 4], &[f64; 4])) -> f64 {
         let mut v = 0.0;
-        for (na, wa) in i.0.iter().zip(i.1) {
-            let r = self.index[na];
-            for (nb, wb) in j.0.iter().zip(j.1) {
-                v += wa * wb * self.c[(r, self.index[nb])];
+        for (&r, wa) in i.0.iter().zip(i.1) {
+            for (&c, wb) in j.0.iter().zip(j.1) {
+                v += wa * wb * self.c[(r, c)];
             }
         }
         v
@@ -625,16 +631,25 @@ impl<'a> ContactModel<'a> {
         options: &ContactOptions,
     ) -> Result<ContactSolution, StiffnessError> {
         let m = points.len();
+        let (pinion, face_gear) = (&self.pinion.pool, &self.face_gear.pool);
+        let pinion_slots: Vec<[usize; 4]> = points
+            .iter()
+            .map(|p| pinion.slots(&p.pinion_nodes))
+            .collect();
+        let face_gear_slots: Vec<[usize; 4]> = points
+            .iter()
+            .map(|p| face_gear.slots(&p.face_gear_nodes))
+            .collect();
         let mut a = DMatrix::zeros(m, m);
         for i in 0..m {
             for j in i..m {
                 let (pi, pj) = (&points[i], &points[j]);
-                let v = self.pinion.pool.between(
-                    (&pi.pinion_nodes, &pi.pinion_weights),
-                    (&pj.pinion_nodes, &pj.pinion_weights),
-                ) + self.face_gear.pool.between(
-                    (&pi.face_gear_nodes, &pi.face_gear_weights),
-                    (&pj.face_gear_nodes, &pj.face_gear_weights),
+                let v = pinion.between(
+                    (&pinion_slots[i], &pi.pinion_weights),
+                    (&pinion_slots[j], &pj.pinion_weights),
+                ) + face_gear.between(
+                    (&face_gear_slots[i], &pi.face_gear_weights),
+                    (&face_gear_slots[j], &pj.face_gear_weights),
                 );
                 a[(i, j)] = v;
                 a[(j, i)] = v;
