@@ -1,5 +1,9 @@
-//! Seed density (5 teeth, 51 x 81 x 4): nnz(L) of AMD and nested dissection on both
-//! members, symbolic analysis only (the numeric factors take tens of seconds and ~8 GB).
+//! Seed density (5 teeth, 51 x 81 x 4): nnz(L) and the Cholesky flops of AMD and nested
+//! dissection on both members, symbolic analysis only (the numeric factors take tens of
+//! seconds and ~4 GB each). The flops of a supernodal factor are
+//! $\sum_s \sum_{k=0}^{c_s-1} (r_s - k)^2 \approx c_s r_s^2 - c_s^2 r_s + c_s^3/3$ over the
+//! supernodes $s$ of $c_s$ columns and $r_s$ rows (diagonal block included): the
+//! multiply-adds of the column updates (George & Liu 1981, ch. 2).
 //! `cargo run --release --example ordering_seed_density`.
 
 use facegear::fe::ordering::{NestedDissectionParams, nested_dissection_permutation};
@@ -10,6 +14,24 @@ use facegear::geometry::FaceGearDrive;
 use facegear::geometry::deviation::NewFlanks;
 use facegear::mesh::{MeshOptions, mesh_face_gear, mesh_pinion};
 use std::time::Instant;
+
+/// The multiply-adds of the supernodal factorization of `s` (module doc); `NaN` for a
+/// simplicial factor.
+fn flops(s: &SymbolicCholesky) -> f64 {
+    use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+    let SymbolicCholeskyRaw::Supernodal(sn) = s.faer_symbolic().raw() else {
+        return f64::NAN;
+    };
+    let (begin, end) = (sn.supernode_begin(), sn.supernode_end());
+    let rows = sn.col_ptr_for_row_idx();
+    (0..sn.n_supernodes())
+        .map(|k| {
+            let c = (end[k] - begin[k]) as f64;
+            let r = c + (rows[k + 1] - rows[k]) as f64;
+            c * r * r - c * c * r + c * c * c / 3.0
+        })
+        .sum()
+}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let d = FaceGearDrive::try_new(&GearPair::default_pair()?)?;
@@ -42,12 +64,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let nd = SymbolicCholesky::analyze_with(&sys.stiffness, Ordering::Custom(&p))?;
         let t_nd = t.elapsed().as_secs_f64();
         println!(
-            "seed {}: {} equations, nnz(L) AMD {} ({t_amd:.2} s), ND {} ({t_nd:.2} s), ratio {:.3}",
+            "seed {}: {} equations, AMD nnz(L) {:.3e} flops {:.3e} ({t_amd:.2} s), \
+             ND nnz(L) {:.3e} flops {:.3e} ({t_nd:.2} s), flop ratio ND/AMD {:.3}",
             mesh.member_name(),
             sys.equations(),
-            amd.nnz_l(),
-            nd.nnz_l(),
-            nd.nnz_l() as f64 / amd.nnz_l() as f64
+            amd.nnz_l() as f64,
+            flops(&amd),
+            nd.nnz_l() as f64,
+            flops(&nd),
+            flops(&nd) / flops(&amd)
         );
     }
     Ok(())

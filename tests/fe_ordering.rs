@@ -1,7 +1,7 @@
 //! Geometric nested dissection (`facegear::fe::ordering`) as the fill-reducing ordering
 //! of the native sparse Cholesky: a valid permutation of the free dofs, the same
 //! solution as with AMD (to 1e-10 relative) on a box cantilever and on a face-gear
-//! member mesh, less fill than AMD on a 20^3 box and on the gear members, and the same
+//! member mesh, less fill than AMD on a 20^3 box and on both gear members over a sweep of densities, and the same
 //! order for 1 and 2 rayon threads.
 
 mod common;
@@ -287,6 +287,53 @@ fn gear_member_solutions_with_nested_dissection_equal_amd() {
             let rel = max_rel_diff(&fnd, &fa);
             eprintln!("{}: ND vs AMD max rel diff {rel:.2e}", mesh.member_name());
             assert!(rel < 1e-10, "{}: {rel}", mesh.member_name());
+        }
+    }
+}
+
+/// Over a sweep of gear densities, nested dissection (five cut coordinates, vertex-cover
+/// separators) leaves less fill than AMD on both members: symbolic analyses only.
+#[test]
+fn nested_dissection_has_less_fill_than_amd_on_gear_members_over_densities() {
+    let d = drive();
+    let mat = steel();
+    for (teeth, width, height, thickness) in [(3, 12, 21, 3), (5, 20, 33, 3), (5, 30, 50, 4)] {
+        let o = MeshOptions {
+            teeth,
+            density: MeshDensity {
+                width,
+                height,
+                thickness,
+            },
+            ..Default::default()
+        };
+        for mesh in [
+            mesh_pinion(&d, &o, &NewFlanks).expect("pinion mesh"),
+            mesh_face_gear(&d, &o, &NewFlanks).expect("face-gear mesh"),
+        ] {
+            let bc: Vec<Dirichlet> = mesh
+                .hub_nodes
+                .iter()
+                .flat_map(|&h| Dirichlet::fix_node(h))
+                .collect();
+            let sys = assemble(&mesh.nodes, &mesh.elements, &mat, ElementKind::C3D8I, &bc)
+                .expect("assembly");
+            let amd = SymbolicCholesky::analyze(&sys.stiffness).expect("AMD");
+            let p = nested_dissection_permutation(
+                &mesh.nodes,
+                &mesh.elements,
+                &sys.equation,
+                NestedDissectionParams::default(),
+            )
+            .expect("ND");
+            let nd = SymbolicCholesky::analyze_with(&sys.stiffness, Ordering::Custom(&p))
+                .expect("ND symbolic");
+            let ratio = nd.nnz_l() as f64 / amd.nnz_l() as f64;
+            eprintln!(
+                "{} {teeth} teeth {width}x{height}x{thickness}: nnz(L) ND/AMD {ratio:.3}",
+                mesh.member_name()
+            );
+            assert!(ratio < 1.0, "{}: {ratio}", mesh.member_name());
         }
     }
 }

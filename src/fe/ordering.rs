@@ -15,15 +15,31 @@
 //! 1. A set $S$ of at most `leaf_size` nodes is a leaf: its nodes are ordered by faer's
 //!    approximate minimum degree (Amestoy, Davis & Duff 1996) on the node graph induced
 //!    by $S$ (the usual hybrid: dissection above, minimum degree in the leaves).
-//! 2. Otherwise $S$ is split at the median of one coordinate (ties broken by the other
-//!    two coordinates, then the node index) into the lower half $A$ and the upper half
-//!    $B$; of the three axes the one giving the smallest separator is used (on thin
-//!    curved gear bodies the longest axis of the bounding box can run along the body). The separator $C$ is the smaller of
-//!    {nodes of $A$ adjacent to $B$} and {nodes of $B$ adjacent to $A$}; on a structured
-//!    mesh split between two node planes it is one plane of nodes. Removing $C$ leaves no
-//!    edge between $A \setminus C$ and $B \setminus C$.
-//! 3. The order of $S$ is the order of $A \setminus C$, then of $B \setminus C$ (both
+//! 2. Otherwise $S$ is cut in the order of one of five coordinates: $x$, $y$, $z$ (ties
+//!    broken by the other two, by decreasing extent, then the node index), the arc
+//!    length about the $z$ axis (the angle from the mesh's mean direction times the
+//!    mean radius) and the radius from it. Both members' axes are $z$ in their own
+//!    frames, so the last two cut between teeth and across the rim, where a plane of a
+//!    curved sector crosses whole sections. For each coordinate every cut position
+//!    leaving at least [`MIN_SHARE`] of $S$ on either side is scored at once (difference
+//!    arrays over the ranks of each node's neighbours) by $s/(4f(1-f))^2$, $s$ the
+//!    smaller one-sided boundary and $f$ the lower share, and the best is kept.
+//! 3. That cut's separator $C$ is the minimum vertex cover of the bipartite graph of the
+//!    edges between the two halves $A$ and $B$ ([`vertex_cover`]: Hopcroft-Karp and
+//!    König, the edge-to-vertex separator step of graph partitioners such as METIS),
+//!    never larger than either one-sided boundary and thinner where the cut runs
+//!    obliquely through the hexahedra. Removing $C$ leaves no edge between
+//!    $A \setminus C$ and $B \setminus C$. Of the five coordinates the one whose
+//!    refined separator costs least is used.
+//! 4. The order of $S$ is the order of $A \setminus C$, then of $B \setminus C$ (both
 //!    recursively, the two in parallel with `rayon::join`), then $C$ (lexicographic).
+//!
+//! On the seed meshes (5 teeth, 51 x 81 x 4, `examples/ordering_seed_density.rs`) steps
+//! 2-3 cut the Cholesky flops from $7.96\cdot10^{12}$ (pinion, median cuts of $x, y, z$
+//! with one-sided separators; AMD $1.32\cdot10^{12}$) to $8.8\cdot10^{11}$ and from
+//! $1.30\cdot10^{12}$ (face gear; AMD $3.15\cdot10^{12}$) to $9.0\cdot10^{11}$, nnz(L)
+//! from $5.5\cdot10^8$ (the better of AMD and the old dissection, each member) to
+//! $4.5\cdot10^8$ each.
 //!
 //! The node order is expanded to an equation order ([`FillPermutation::from_node_order`]):
 //! the free dofs of each node, in component order, through the
@@ -35,9 +51,12 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::SymbolicSparseColMatRef;
 use faer::sparse::linalg::amd;
 use nalgebra::Point3;
-use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering as AtomicOrdering};
 
 use super::FeError;
+
+mod vertex_cover;
+use vertex_cover::min_vertex_cover;
 
 /// Parameters of [`nested_dissection`] (faer style: `Default` gives the tuned values).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -200,24 +219,28 @@ impl NodeGraph {
     }
 }
 
-struct Dissection<'a> {
-    coords: &'a [Point3<f64>],
+struct Dissection {
+    /// Per node: x, y, z, the arc length about the z axis (angle from the mesh's mean
+    /// direction times the mean radius) and the radius from the z axis (mm).
+    keys: Vec<[f64; 5]>,
     graph: NodeGraph,
     /// Id of the tree set a node was last assigned to (heap numbering: the root is 1,
     /// the halves of set `r` are `2r` and `2r + 1`). Only the task owning a node writes
     /// its label; ids are unique, so a neighbour outside the current set never matches.
     label: Vec<AtomicU64>,
+    /// A node's rank in the order of the cut being scored (written by its set's task).
+    rank: Vec<AtomicUsize>,
     params: NestedDissectionParams,
 }
 
-impl Dissection<'_> {
-    /// The longest axis of the bounding box of `set` and the other two.
-    fn axes(&self, set: &[usize]) -> [usize; 3] {
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
+impl Dissection {
+    /// The coordinates by decreasing extent over `set` (the first `candidates`).
+    fn axes(&self, set: &[usize]) -> [usize; 5] {
+        let mut lo = [f64::INFINITY; 5];
+        let mut hi = [f64::NEG_INFINITY; 5];
         for &n in set {
-            let p = self.coords[n];
-            for c in 0..3 {
+            let p = self.keys[n];
+            for c in 0..5 {
                 lo[c] = lo[c].min(p[c]);
                 hi[c] = hi[c].max(p[c]);
             }
@@ -226,23 +249,26 @@ impl Dissection<'_> {
             let e = hi[c] - lo[c];
             if e.is_finite() { e } else { 0.0 }
         };
-        let mut axes = [0, 1, 2];
-        axes.sort_by(|&a, &b| ext(b).total_cmp(&ext(a)).then(a.cmp(&b)));
-        axes
+        let mut cart = [0, 1, 2];
+        cart.sort_by(|&a, &b| ext(b).total_cmp(&ext(a)).then(a.cmp(&b)));
+        [cart[0], cart[1], cart[2], 3, 4]
     }
 
-    fn key_cmp(&self, axes: [usize; 3], a: usize, b: usize) -> std::cmp::Ordering {
-        let (p, q) = (self.coords[a], self.coords[b]);
-        p[axes[0]]
-            .total_cmp(&q[axes[0]])
-            .then(p[axes[1]].total_cmp(&q[axes[1]]))
-            .then(p[axes[2]].total_cmp(&q[axes[2]]))
+    /// Order by coordinate `primary`, ties by the cartesian axes `cart`, then index.
+    fn key_cmp(&self, primary: usize, cart: [usize; 3], a: usize, b: usize) -> std::cmp::Ordering {
+        let (p, q) = (&self.keys[a], &self.keys[b]);
+        p[primary]
+            .total_cmp(&q[primary])
+            .then(p[cart[0]].total_cmp(&q[cart[0]]))
+            .then(p[cart[1]].total_cmp(&q[cart[1]]))
+            .then(p[cart[2]].total_cmp(&q[cart[2]]))
             .then(a.cmp(&b))
     }
 
     fn sorted(&self, mut set: Vec<usize>) -> Vec<usize> {
-        let axes = self.axes(&set);
-        set.sort_unstable_by(|&a, &b| self.key_cmp(axes, a, b));
+        let a = self.axes(&set);
+        let cart = [a[0], a[1], a[2]];
+        set.sort_unstable_by(|&x, &y| self.key_cmp(cart[0], cart, x, y));
         set
     }
 
@@ -294,77 +320,146 @@ impl Dissection<'_> {
         }
     }
 
-    /// Splits `set` at position `mid` of the order `axes` (lower half first), labels the
-    /// halves `lo_id` and `hi_id` and returns the smaller separator's size and whether it
-    /// is the lower half's.
-    fn split(
-        &self,
-        set: &mut [usize],
-        axes: [usize; 3],
-        mid: usize,
-        lo_id: u64,
-        hi_id: u64,
-    ) -> (usize, bool) {
-        set.select_nth_unstable_by(mid, |&a, &b| self.key_cmp(axes, a, b));
-        let (lower, upper) = set.split_at(mid);
+    /// The best cut of `set` (all labelled `id`) in the order of coordinate `primary`:
+    /// the split position among the middle [`MIN_SHARE`]..`1 - MIN_SHARE` of the order
+    /// with the smallest cost $s/(4f(1-f))^2$, $s$ the smaller one-sided boundary (the
+    /// nodes of one half with a neighbour in the other) and $f$ the lower half's share.
+    /// All positions are scored at once: node $v$ of rank $r$ whose neighbours in the set
+    /// reach ranks $lo..hi$ is on the lower boundary for the cuts $r < mid \le hi$ and on
+    /// the upper one for $lo < mid \le r$ (difference arrays over $mid$).
+    fn cut_along(&self, set: &[usize], id: u64, key: (usize, [usize; 3])) -> Cut {
+        let (primary, cart) = key;
+        let mut order = set.to_vec();
+        order.sort_unstable_by(|&a, &b| self.key_cmp(primary, cart, a, b));
+        for (r, &v) in order.iter().enumerate() {
+            self.rank[v].store(r, AtomicOrdering::Relaxed);
+        }
+        let n = order.len();
+        let (mut lower, mut upper) = (vec![0i64; n + 2], vec![0i64; n + 2]);
+        for (r, &v) in order.iter().enumerate() {
+            let (mut lo, mut hi) = (r, r);
+            for &w in self.graph.neighbours(v) {
+                if self.label[w].load(AtomicOrdering::Relaxed) == id {
+                    let q = self.rank[w].load(AtomicOrdering::Relaxed);
+                    lo = lo.min(q);
+                    hi = hi.max(q);
+                }
+            }
+            if hi > r {
+                lower[r + 1] += 1;
+                lower[hi + 1] -= 1;
+            }
+            if lo < r {
+                upper[lo + 1] += 1;
+                upper[r + 1] -= 1;
+            }
+        }
+        let first = ((n as f64 * MIN_SHARE).ceil() as usize).clamp(1, n - 1);
+        let last = ((n as f64 * (1.0 - MIN_SHARE)).floor() as usize).clamp(first, n - 1);
+        let (mut on_lower, mut on_upper) = (0i64, 0i64);
+        let mut best = (f64::INFINITY, first);
+        for mid in 1..=last {
+            on_lower += lower[mid];
+            on_upper += upper[mid];
+            if mid >= first {
+                let cost = cut_cost(on_lower.min(on_upper) as usize, mid, n);
+                if cost < best.0 {
+                    best = (cost, mid);
+                }
+            }
+        }
+        Cut {
+            order,
+            mid: best.1,
+            cost: best.0,
+        }
+    }
+
+    /// Labels the halves of `cut` `lo_id` and `hi_id` and returns its separator: the
+    /// smallest set of nodes covering every edge between the halves
+    /// ([`min_vertex_cover`] of the boundary's bipartite graph), never larger than
+    /// either half's boundary layer, ascending.
+    fn separator(&self, cut: &Cut, lo_id: u64, hi_id: u64) -> Vec<usize> {
+        let (lower, upper) = cut.order.split_at(cut.mid);
         for &n in lower {
             self.label[n].store(lo_id, AtomicOrdering::Relaxed);
         }
         for &n in upper {
             self.label[n].store(hi_id, AtomicOrdering::Relaxed);
         }
-        let touches = |n: usize, other: u64| {
+        let across = |n: usize, other: u64| {
             self.graph
                 .neighbours(n)
                 .iter()
-                .any(|&m| self.label[m].load(AtomicOrdering::Relaxed) == other)
+                .copied()
+                .filter(move |&m| self.label[m].load(AtomicOrdering::Relaxed) == other)
         };
-        let sep_lower = lower.iter().filter(|&&n| touches(n, hi_id)).count();
-        let sep_upper = upper.iter().filter(|&&n| touches(n, lo_id)).count();
-        (sep_lower.min(sep_upper), sep_lower <= sep_upper)
+        let boundary = |half: &[usize], other: u64| {
+            let mut b: Vec<usize> = half
+                .iter()
+                .copied()
+                .filter(|&n| across(n, other).next().is_some())
+                .collect();
+            b.sort_unstable();
+            b
+        };
+        let (left, right) = (boundary(lower, hi_id), boundary(upper, lo_id));
+        let edges: Vec<Vec<usize>> = left
+            .iter()
+            .map(|&n| {
+                across(n, hi_id)
+                    .filter_map(|m| right.binary_search(&m).ok())
+                    .collect()
+            })
+            .collect();
+        let (cover_left, cover_right) = min_vertex_cover(&edges, right.len());
+        let mut separator: Vec<usize> = cover_left.into_iter().map(|i| left[i]).collect();
+        separator.extend(cover_right.into_iter().map(|j| right[j]));
+        separator.sort_unstable();
+        separator
     }
 
     /// The elimination order of `set` (tree id `id`, its nodes labelled `id`).
-    fn order(&self, mut set: Vec<usize>, id: u64) -> Vec<usize> {
+    fn order(&self, set: Vec<usize>, id: u64) -> Vec<usize> {
         if set.len() <= self.params.leaf_size.max(1) || id >= 1 << 62 {
             return self.leaf(set);
         }
-        // Try the three axes (longest first) and keep the one with the smallest
-        // separator: on thin curved bodies (gear rims, teeth) the longest axis of the
-        // bounding box can run along the body, and its cut crosses a whole section.
+        // Each coordinate's best cut, refined to its smallest separator; the one of
+        // least cost is kept (on thin curved bodies the longest axis of the bounding box
+        // can run along the body, and its cut crosses a whole section).
         let axes = self.axes(&set);
-        let mid = set.len() / 2;
         let (lo_id, hi_id) = (2 * id, 2 * id + 1);
-        let mut best: Option<(usize, usize)> = None;
-        for k in 0..3 {
-            let ax = [axes[k], axes[(k + 1) % 3], axes[(k + 2) % 3]];
-            let size = self.split(&mut set, ax, mid, lo_id, hi_id).0;
-            if best.is_none_or(|(s, _)| size < s) {
-                best = Some((size, k));
+        let mut best: Option<(f64, Cut, Vec<usize>)> = None;
+        for k in 0..5 {
+            let key = if k < 3 {
+                (axes[k], [axes[k], axes[(k + 1) % 3], axes[(k + 2) % 3]])
+            } else {
+                (axes[k], [axes[0], axes[1], axes[2]])
+            };
+            let cut = self.cut_along(&set, id, key);
+            if !cut.cost.is_finite() {
+                continue;
+            }
+            let separator = self.separator(&cut, lo_id, hi_id);
+            let cost = cut_cost(separator.len(), cut.mid, set.len());
+            for &n in &set {
+                self.label[n].store(id, AtomicOrdering::Relaxed);
+            }
+            if best.as_ref().is_none_or(|(c, _, _)| cost < *c) {
+                best = Some((cost, cut, separator));
             }
         }
-        let k = best.map_or(0, |(_, k)| k);
-        let ax = [axes[k], axes[(k + 1) % 3], axes[(k + 2) % 3]];
-        let (_, lower_side) = self.split(&mut set, ax, mid, lo_id, hi_id);
-        let upper = set.split_off(mid);
-        let mut lower = set;
-        let mut upper = upper;
-        let touches = |n: usize, other: u64| {
-            self.graph
-                .neighbours(n)
-                .iter()
-                .any(|&m| self.label[m].load(AtomicOrdering::Relaxed) == other)
+        let Some((_, cut, separator)) = best else {
+            return self.leaf(set);
         };
-        let (side, other) = if lower_side {
-            (&mut lower, hi_id)
-        } else {
-            (&mut upper, lo_id)
-        };
-        let (separator, rest): (Vec<usize>, Vec<usize>) =
-            side.iter().partition(|&&n| touches(n, other));
-        *side = rest;
-        // Separator nodes keep a label no later set uses (their half's id, whose
-        // descendants get larger ids).
+        self.separator(&cut, lo_id, hi_id);
+        for &n in &separator {
+            self.label[n].store(SEPARATED, AtomicOrdering::Relaxed);
+        }
+        let in_separator = |n: &usize| separator.binary_search(n).is_ok();
+        let (lower, upper) = cut.order.split_at(cut.mid);
+        let lower: Vec<usize> = lower.iter().copied().filter(|n| !in_separator(n)).collect();
+        let upper: Vec<usize> = upper.iter().copied().filter(|n| !in_separator(n)).collect();
         let (a, b) = if lower.len() + upper.len() >= self.params.parallel_threshold {
             rayon::join(|| self.order(lower, lo_id), || self.order(upper, hi_id))
         } else {
@@ -377,6 +472,28 @@ impl Dissection<'_> {
     }
 }
 
+/// The label of separator nodes: no set has it (the root set is 1).
+const SEPARATED: u64 = 0;
+
+/// The smallest share of a set either half of a cut may take.
+const MIN_SHARE: f64 = 0.3;
+
+/// The cost of a cut with a separator of `size` nodes at position `mid` of `n`:
+/// $s/(4f(1-f))^2$, $f = mid/n$. Unbalanced cuts deepen the dissection tree; the squared
+/// balance factor gave the fewest factorization flops of the forms tried on the seed
+/// meshes ($s/(4f(1-f))$, $s/(2\min(f, 1-f))$, $s/\sqrt{4f(1-f)}$).
+fn cut_cost(size: usize, mid: usize, n: usize) -> f64 {
+    let f = mid as f64 / n as f64;
+    size as f64 / (4.0 * f * (1.0 - f)).powi(2)
+}
+
+/// A candidate cut: the set in one coordinate's order, split before `mid`.
+struct Cut {
+    order: Vec<usize>,
+    mid: usize,
+    cost: f64,
+}
+
 /// Geometric nested dissection of a hexahedral mesh (see the module doc): the node
 /// elimination order, a permutation of `0..nodes.len()`.
 ///
@@ -387,10 +504,29 @@ pub fn nested_dissection(
     params: NestedDissectionParams,
 ) -> Result<Vec<usize>, FeError> {
     let graph = NodeGraph::new(nodes.len(), elements)?;
+    let (mut cx, mut cy, mut rbar) = (0.0, 0.0, 0.0);
+    for p in nodes {
+        cx += p.x;
+        cy += p.y;
+        rbar += p.x.hypot(p.y);
+    }
+    let count = nodes.len().max(1) as f64;
+    rbar /= count;
+    let phi0 = cy.atan2(cx);
+    let keys = nodes
+        .iter()
+        .map(|p| {
+            let r = p.x.hypot(p.y);
+            let mut a = p.y.atan2(p.x) - phi0;
+            a = (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+            [p.x, p.y, p.z, a * rbar, r]
+        })
+        .collect();
     let d = Dissection {
-        coords: nodes,
+        keys,
         graph,
         label: (0..nodes.len()).map(|_| AtomicU64::new(1)).collect(),
+        rank: (0..nodes.len()).map(|_| AtomicUsize::new(0)).collect(),
         params,
     };
     Ok(d.order((0..nodes.len()).collect(), 1))
