@@ -517,9 +517,8 @@ fn polish(
 }
 
 /// Exact solution of the equality problem on `set` (module doc), `None` if $A_{SS}$ is
-/// not positive definite or the result is not finite (also the equality step of
-/// [`crate::stiffness::active_set`]).
-pub(crate) fn equality_solve(
+/// not positive definite or the result is not finite.
+fn equality_solve(
     a: &DMatrix<f64>,
     g0: &[f64],
     h: &[f64],

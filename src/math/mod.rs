@@ -16,6 +16,7 @@ pub mod roots;
 pub mod rotation;
 pub mod stats;
 pub mod tolerance;
+pub mod updated_cholesky;
 
 pub use elliptic::{carlson_rd, carlson_rf, ellip_e, ellip_k};
 pub use fourier::{FourierFit, fit_fourier_series};
@@ -25,3 +26,4 @@ pub use linspace::linspace;
 pub use roots::{RootError, brent, newton2};
 pub use rotation::{rotation_about, rotation_derivative_complex_step, skew};
 pub use stats::SeriesStats;
+pub use updated_cholesky::UpdatedCholesky;
