@@ -12,13 +12,15 @@
 //! is what the Cholesky of [`super::solve`] reads ([`faer::Side::Upper`]);
 //! [`LinearSystem::multiply`] applies the full symmetric matrix.
 //!
-//! Element matrices are computed in parallel (rayon) over contiguous chunks of elements;
-//! the triplets are concatenated in element order and summed by
-//! `SparseColMat::try_new_from_triplets`, so the result is bitwise independent of the
-//! thread count.
+//! The pattern of $K_{ff}$ comes from the node adjacency of the elements
+//! (`upper_pattern`); element matrices are computed in parallel (rayon) over
+//! contiguous chunks of elements, each entry's place in the pattern found by binary
+//! search, and the entries are summed in element order, so the result is bitwise
+//! independent of the thread count (and no triplet list of the whole mesh is held or
+//! sorted).
 
 use faer::Mat;
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 
@@ -65,6 +67,59 @@ pub struct LinearSystem {
 
 /// Elements per rayon task: large enough to amortize, small enough to balance.
 const CHUNK: usize = 64;
+
+/// Elements whose entries are held at once before they are summed (bounds the memory
+/// of the parallel element matrices to a few tens of MB).
+const BLOCK: usize = 16_384;
+
+/// The upper-triangle pattern of $K_{ff}$: column $c_j$ (the free dof of node $b$)
+/// holds the free rows $r_i \le c_j$ of every node sharing an element with $b$ (and
+/// $b$'s own), ascending (equations are numbered in dof order). Returns the column
+/// pointers and row indices.
+fn upper_pattern<const N: usize>(
+    n_nodes: usize,
+    elements: &[[usize; N]],
+    equation: &[Option<usize>],
+) -> (Vec<usize>, Vec<usize>) {
+    let mut count = vec![0usize; n_nodes + 1];
+    for e in elements {
+        for &a in e {
+            count[a + 1] += N;
+        }
+    }
+    for i in 0..n_nodes {
+        count[i + 1] += count[i];
+    }
+    let mut fill = count.clone();
+    let mut adj = vec![0usize; count[n_nodes]];
+    for e in elements {
+        for &a in e {
+            adj[fill[a]..fill[a] + N].copy_from_slice(e);
+            fill[a] += N;
+        }
+    }
+    let mut col_ptr = vec![0usize];
+    let mut row_idx = Vec::new();
+    for b in 0..n_nodes {
+        let near = &mut adj[count[b]..count[b + 1]];
+        near.sort_unstable();
+        let mut rows = Vec::with_capacity(3 * near.len());
+        let mut last = usize::MAX;
+        for &a in near.iter() {
+            if a != last {
+                rows.extend((0..3).filter_map(|c| equation[3 * a + c]));
+                last = a;
+            }
+        }
+        for c in 0..3 {
+            if let Some(cj) = equation[3 * b + c] {
+                row_idx.extend(rows.iter().copied().filter(|&ri| ri <= cj));
+                col_ptr.push(row_idx.len());
+            }
+        }
+    }
+    (col_ptr, row_idx)
+}
 
 /// Assembles the reduced stiffness of the mesh `nodes`/`elements` (C3D8 corner order).
 pub fn assemble(
@@ -149,58 +204,66 @@ where
     let d = material.d_matrix();
     let any_prescribed = prescribed.iter().any(|&v| v != 0.0);
 
-    type Chunk = (Vec<Triplet<usize, usize, f64>>, Vec<(usize, f64)>);
-    let chunks: Vec<Chunk> = elements
-        .par_chunks(CHUNK)
-        .enumerate()
-        .map(|(c, chunk)| -> Result<Chunk, FeError> {
-            let mut trip = Vec::with_capacity(chunk.len() * 300);
-            let mut lift = Vec::new();
-            for (k, conn) in chunk.iter().enumerate() {
-                let x = conn.map(|n| nodes[n]);
-                let ke = element(&x, &d, c * CHUNK + k)?;
-                let dofs: Vec<usize> = (0..3 * N).map(|i| 3 * conn[i / 3] + i % 3).collect();
-                for (j, &dj) in dofs.iter().enumerate() {
-                    match equation[dj] {
-                        Some(cj) => {
-                            for (i, &di) in dofs.iter().enumerate() {
-                                if let Some(ri) = equation[di]
-                                    && ri <= cj
-                                {
-                                    trip.push(Triplet::new(ri, cj, ke[(i, j)]));
+    let (col_ptr, row_idx) = upper_pattern(n_nodes, elements, &equation);
+    let mut values = vec![0.0; row_idx.len()];
+    let mut lifting = vec![0.0; n_free];
+    let slot = |ri: usize, cj: usize| {
+        let rows = &row_idx[col_ptr[cj]..col_ptr[cj + 1]];
+        // Present by construction: the pattern holds every pair of an element's dofs.
+        col_ptr[cj]
+            + rows
+                .binary_search(&ri)
+                .unwrap_or_else(|i| i.min(rows.len() - 1))
+    };
+    type Chunk = (Vec<(usize, f64)>, Vec<(usize, f64)>);
+    for (b, block) in elements.chunks(BLOCK).enumerate() {
+        let chunks: Vec<Chunk> = block
+            .par_chunks(CHUNK)
+            .enumerate()
+            .map(|(c, chunk)| -> Result<Chunk, FeError> {
+                let mut entries = Vec::with_capacity(chunk.len() * (3 * N) * (3 * N + 1) / 2);
+                let mut lift = Vec::new();
+                for (k, conn) in chunk.iter().enumerate() {
+                    let x = conn.map(|n| nodes[n]);
+                    let ke = element(&x, &d, b * BLOCK + c * CHUNK + k)?;
+                    let dofs: Vec<usize> = (0..3 * N).map(|i| 3 * conn[i / 3] + i % 3).collect();
+                    for (j, &dj) in dofs.iter().enumerate() {
+                        match equation[dj] {
+                            Some(cj) => {
+                                for (i, &di) in dofs.iter().enumerate() {
+                                    if let Some(ri) = equation[di]
+                                        && ri <= cj
+                                    {
+                                        entries.push((slot(ri, cj), ke[(i, j)]));
+                                    }
                                 }
                             }
-                        }
-                        None if any_prescribed && prescribed[dj] != 0.0 => {
-                            for (i, &di) in dofs.iter().enumerate() {
-                                if let Some(ri) = equation[di] {
-                                    lift.push((ri, -ke[(i, j)] * prescribed[dj]));
+                            None if any_prescribed && prescribed[dj] != 0.0 => {
+                                for (i, &di) in dofs.iter().enumerate() {
+                                    if let Some(ri) = equation[di] {
+                                        lift.push((ri, -ke[(i, j)] * prescribed[dj]));
+                                    }
                                 }
                             }
+                            None => {}
                         }
-                        None => {}
                     }
                 }
+                Ok((entries, lift))
+            })
+            .collect::<Result<_, _>>()?;
+        // Summed in element order, whatever the thread count.
+        for (entries, lift) in chunks {
+            for (at, v) in entries {
+                values[at] += v;
             }
-            Ok((trip, lift))
-        })
-        .collect::<Result<_, _>>()?;
-    let total: usize = chunks.iter().map(|c| c.0.len()).sum();
-    let mut triplets = Vec::with_capacity(total);
-    let mut lifting = vec![0.0; n_free];
-    for (t, l) in chunks {
-        triplets.extend(t);
-        for (r, v) in l {
-            lifting[r] += v;
+            for (r, v) in lift {
+                lifting[r] += v;
+            }
         }
     }
-    let stiffness =
-        SparseColMat::try_new_from_triplets(n_free, n_free, &triplets).map_err(|e| {
-            FeError::Sparse {
-                stage: "assembly",
-                reason: format!("{e:?}"),
-            }
-        })?;
+    let symbolic = SymbolicSparseColMat::new_checked(n_free, n_free, col_ptr, None, row_idx);
+    let stiffness = SparseColMat::new(symbolic, values);
     Ok(LinearSystem {
         stiffness,
         equation,

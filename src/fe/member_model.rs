@@ -38,8 +38,8 @@ pub enum FillOrdering {
     Amd,
     /// Geometric nested dissection of the mesh ([`super::ordering`]).
     NestedDissection(NestedDissectionParams),
-    /// Both symbolic analyses (cheap beside the numeric factorization), keeping the one
-    /// with the smaller nnz(L): never more fill than AMD.
+    /// Both symbolic analyses (cheap beside the numeric factorization; run side by
+    /// side), keeping the one with the smaller nnz(L): never more fill than AMD.
     Best(NestedDissectionParams),
 }
 
@@ -144,8 +144,13 @@ impl MemberModel {
             FillOrdering::Amd => SymbolicCholesky::analyze(&system.stiffness)?,
             FillOrdering::NestedDissection(params) => nd(params)?,
             FillOrdering::Best(params) => {
-                let amd = SymbolicCholesky::analyze(&system.stiffness)?;
-                let nd = nd(params)?;
+                // Both analyses at once: AMD runs on one thread, the dissection's halves
+                // on the others.
+                let (amd, nd) = rayon::join(
+                    || SymbolicCholesky::analyze(&system.stiffness),
+                    || nd(params),
+                );
+                let (amd, nd) = (amd?, nd?);
                 if nd.nnz_l() < amd.nnz_l() { nd } else { amd }
             }
         };
