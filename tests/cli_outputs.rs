@@ -427,6 +427,9 @@ fn stiffness_writes_the_curve_its_fit_and_the_model_figures() {
     ] {
         assert!(num(k) >= 0.0, "{k}");
     }
+    // The phases are parts of the curve's wall time.
+    let phases = num("factor_seconds") + num("solve_seconds") + num("contact_seconds");
+    assert!(phases > 0.0 && phases <= num("curve_seconds"), "{phases}");
     // Each member factored once, condensed, released before the other's factorization.
     assert_eq!(num("factorizations"), 2.0);
     assert!(num("compliance_nodes") > 0.0);

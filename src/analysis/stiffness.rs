@@ -70,8 +70,14 @@ impl StiffnessSettings {
 pub struct CurveRun {
     pub label: String,
     pub curve: StiffnessCurve,
+    /// Assembly, ordering and numeric factorization of both members (s).
     pub factor_seconds: f64,
+    /// The condensation onto the flank nodes (s).
     pub solve_seconds: f64,
+    /// The positions' contact solves: influence matrices and active sets (s).
+    pub contact_seconds: f64,
+    /// Wall time of the whole curve: meshing, candidates, the phases above (s).
+    pub curve_seconds: f64,
     pub nnz_l: usize,
     pub equations: usize,
     /// Factorizations of both members (2 unless a released member was needed again).
@@ -119,6 +125,7 @@ fn run_curve(
 ) -> Result<(CurveRun, Option<CcxComparison>), AnalysisError> {
     // The CalculiX comparison solves position 0 again with the deck's faceted gaps
     // (other candidate nodes): the factors stay for it.
+    let started = std::time::Instant::now();
     let retention = if compare {
         FactorRetention::Keep
     } else {
@@ -132,6 +139,7 @@ fn run_curve(
         retention,
         progress,
         |model, members, curve| {
+            let curve_seconds = started.elapsed().as_secs_f64();
             let ccx = if compare {
                 Some(compare_ccx(drive, tca, settings, model, members)?)
             } else {
@@ -143,6 +151,8 @@ fn run_curve(
                     curve,
                     factor_seconds: model.factor_seconds(),
                     solve_seconds: model.solve_seconds(),
+                    contact_seconds: model.contact_seconds,
+                    curve_seconds,
                     nnz_l: model.nnz_l(),
                     equations: model.equations(),
                     factorizations: {

@@ -10,7 +10,9 @@
 //! `stiffness.csv`, `stiffness.png` and `summary.json` (`positions`,
 //! `km_mean_n_per_m`, `km_min_n_per_m`, `km_max_n_per_m`, `fourier_k0_n_per_m`,
 //! `fourier_a_n_per_m`, `fourier_b_n_per_m`, `fourier_order`, `fourier_fit_rms_rel`,
-//! `km_amplitude_rel`, `factor_seconds`, `solve_seconds`, `nnz_l`, `factor_peak_memory_mb`,
+//! `km_amplitude_rel`, `factor_seconds` (assembly, ordering, factorization),
+//! `solve_seconds` (condensation), `contact_seconds` (the positions' contact solves),
+//! `curve_seconds` (the curve's wall time, meshing included), `nnz_l`, `factor_peak_memory_mb`,
 //! `condensation_peak_memory_mb`, `contact_peak_memory_mb`, `peak_memory_mb`,
 //! `equations`, `factorizations` (of both members: 2 unless a released member was
 //! needed again), `compliance_nodes` (flank nodes condensed, both members),
@@ -57,6 +59,8 @@ impl FaceGearStiffness {
         )?;
         s.set_f64(format!("{prefix}factor_seconds"), run.factor_seconds)?;
         s.set_f64(format!("{prefix}solve_seconds"), run.solve_seconds)?;
+        s.set_f64(format!("{prefix}contact_seconds"), run.contact_seconds)?;
+        s.set_f64(format!("{prefix}curve_seconds"), run.curve_seconds)?;
         s.set_u64(format!("{prefix}nnz_l"), run.nnz_l as u64);
         s.set_f64(
             format!("{prefix}factor_peak_memory_mb"),

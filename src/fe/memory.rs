@@ -72,12 +72,16 @@ pub fn solve_bytes_estimate(equations: f64) -> f64 {
 /// Bytes per equations^(4/3) when the members are factored and condensed one after the
 /// other, each factor released before the next member is assembled
 /// (`stiffness::FactorRetention::Release`): the larger member's factor and assembly
-/// beside the first member's compliance matrix. Measured: the seed model peaks at
-/// 5,575 MB and, in a second run, 5,639 MB (the factor phase of the second member,
-/// `factor_peak_memory_mb`; the condensation 5,504 MB, the contact 863..927 MB),
-/// 60.6..61.3 x 972,504^(4/3); with both factors held the same runs peaked at 10,753
-/// and 10,779 MB ([`SOLVE_BYTES_COEFF`]). 64 leaves 4 % above the larger.
-pub const RELEASED_SOLVE_BYTES_COEFF: f64 = 64.0;
+/// beside the first member's compliance matrix. Measured on the seed model with the
+/// five-coordinate dissection and vertex-cover separators ([`super::ordering`], nnz(L)
+/// 9.0e8 for both members): 4,799 MB, and 4,642 MB once the assembly stopped sorting a
+/// whole-mesh triplet list (the factor phase of the second member,
+/// `factor_peak_memory_mb`; the condensation 4,632 MB, the contact 763 MB), 52.2 and
+/// 50.5 x 972,504^(4/3). 55 leaves 9 % above the last, 5 % above the first. (Before the
+/// new dissection, nnz(L) 1.1e9, the same model peaked at 5,575..5,639 MB released and
+/// 10,753..10,779 MB with both factors held, [`SOLVE_BYTES_COEFF`], which is kept from
+/// that measurement and so overestimates now.)
+pub const RELEASED_SOLVE_BYTES_COEFF: f64 = 55.0;
 
 /// Estimated peak memory (bytes) of the released solve of models with `equations`
 /// equations in all.
@@ -106,7 +110,7 @@ mod tests {
     #[test]
     fn the_released_estimate_covers_the_measured_seed_run() {
         // Largest phase peak of the released seed `stiffness` run (factor_peak_memory_mb).
-        let measured = 5639.0 * 1024.0 * 1024.0;
+        let measured = 4642.0 * 1024.0 * 1024.0;
         let e = released_solve_bytes_estimate(972_504.0);
         assert!(e >= measured && e <= 1.1 * measured, "{e} vs {measured}");
         assert!(e < 0.6 * solve_bytes_estimate(972_504.0));

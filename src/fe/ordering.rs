@@ -21,11 +21,11 @@
 //!    mean radius) and the radius from it. Both members' axes are $z$ in their own
 //!    frames, so the last two cut between teeth and across the rim, where a plane of a
 //!    curved sector crosses whole sections. For each coordinate every cut position
-//!    leaving at least [`MIN_SHARE`] of $S$ on either side is scored at once (difference
+//!    leaving at least `MIN_SHARE` (30 %) of $S$ on either side is scored at once (difference
 //!    arrays over the ranks of each node's neighbours) by $s/(4f(1-f))^2$, $s$ the
 //!    smaller one-sided boundary and $f$ the lower share, and the best is kept.
 //! 3. That cut's separator $C$ is the minimum vertex cover of the bipartite graph of the
-//!    edges between the two halves $A$ and $B$ ([`vertex_cover`]: Hopcroft-Karp and
+//!    edges between the two halves $A$ and $B$ (`vertex_cover`: Hopcroft-Karp and
 //!    König, the edge-to-vertex separator step of graph partitioners such as METIS),
 //!    never larger than either one-sided boundary and thinner where the cut runs
 //!    obliquely through the hexahedra. Removing $C$ leaves no edge between
