@@ -24,6 +24,7 @@ use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 
+use super::node_graph::NodeGraph;
 use super::{ElementKind, FeError, IsotropicElastic};
 
 /// A prescribed displacement: `component` (0 = x, 1 = y, 2 = z) of `node` equals `value` (mm).
@@ -80,37 +81,17 @@ fn upper_pattern<const N: usize>(
     n_nodes: usize,
     elements: &[[usize; N]],
     equation: &[Option<usize>],
-) -> (Vec<usize>, Vec<usize>) {
-    let mut count = vec![0usize; n_nodes + 1];
-    for e in elements {
-        for &a in e {
-            count[a + 1] += N;
-        }
-    }
-    for i in 0..n_nodes {
-        count[i + 1] += count[i];
-    }
-    let mut fill = count.clone();
-    let mut adj = vec![0usize; count[n_nodes]];
-    for e in elements {
-        for &a in e {
-            adj[fill[a]..fill[a] + N].copy_from_slice(e);
-            fill[a] += N;
-        }
-    }
+) -> Result<(Vec<usize>, Vec<usize>), FeError> {
+    let graph = NodeGraph::new(n_nodes, elements)?;
     let mut col_ptr = vec![0usize];
     let mut row_idx = Vec::new();
     for b in 0..n_nodes {
-        let near = &mut adj[count[b]..count[b + 1]];
-        near.sort_unstable();
-        let mut rows = Vec::with_capacity(3 * near.len());
-        let mut last = usize::MAX;
-        for &a in near.iter() {
-            if a != last {
-                rows.extend((0..3).filter_map(|c| equation[3 * a + c]));
-                last = a;
-            }
-        }
+        let neighbours = graph.neighbours(b);
+        let at = neighbours.partition_point(|&a| a < b);
+        let near = neighbours[..at].iter().chain([&b]).chain(&neighbours[at..]);
+        let rows: Vec<usize> = near
+            .flat_map(|&a| (0..3).filter_map(move |c| equation[3 * a + c]))
+            .collect();
         for c in 0..3 {
             if let Some(cj) = equation[3 * b + c] {
                 row_idx.extend(rows.iter().copied().filter(|&ri| ri <= cj));
@@ -118,7 +99,7 @@ fn upper_pattern<const N: usize>(
             }
         }
     }
-    (col_ptr, row_idx)
+    Ok((col_ptr, row_idx))
 }
 
 /// Assembles the reduced stiffness of the mesh `nodes`/`elements` (C3D8 corner order).
@@ -204,7 +185,7 @@ where
     let d = material.d_matrix();
     let any_prescribed = prescribed.iter().any(|&v| v != 0.0);
 
-    let (col_ptr, row_idx) = upper_pattern(n_nodes, elements, &equation);
+    let (col_ptr, row_idx) = upper_pattern(n_nodes, elements, &equation)?;
     let mut values = vec![0.0; row_idx.len()];
     let mut lifting = vec![0.0; n_free];
     let slot = |ri: usize, cj: usize| {

@@ -30,6 +30,7 @@ pub mod hex8i;
 pub mod material;
 pub mod member_model;
 pub mod memory;
+mod node_graph;
 pub mod ordering;
 pub mod samples;
 pub mod solve;

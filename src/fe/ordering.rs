@@ -54,6 +54,7 @@ use nalgebra::Point3;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering as AtomicOrdering};
 
 use super::FeError;
+use super::node_graph::NodeGraph;
 
 mod vertex_cover;
 use vertex_cover::min_vertex_cover;
@@ -153,69 +154,6 @@ impl FillPermutation {
     /// `inverse[e]`: the elimination step of equation `e`.
     pub fn inverse(&self) -> &[usize] {
         &self.inverse
-    }
-}
-
-/// The node graph of a mesh in compressed form: the neighbours of node `i` (nodes
-/// sharing an element with it, sorted) are `adj[ptr[i]..ptr[i + 1]]`.
-struct NodeGraph {
-    ptr: Vec<usize>,
-    adj: Vec<usize>,
-}
-
-impl NodeGraph {
-    fn new(nodes: usize, elements: &[[usize; 8]]) -> Result<Self, FeError> {
-        let mut count = vec![0usize; nodes + 1];
-        for e in elements {
-            if let Some(&node) = e.iter().find(|&&n| n >= nodes) {
-                return Err(FeError::NodeOutOfRange {
-                    what: "an element",
-                    node,
-                    nodes,
-                });
-            }
-            for &a in e {
-                count[a + 1] += 7;
-            }
-        }
-        for i in 0..nodes {
-            count[i + 1] += count[i];
-        }
-        let mut fill = count.clone();
-        let mut adj = vec![0usize; count[nodes]];
-        for e in elements {
-            for &a in e {
-                for &b in e {
-                    if a != b {
-                        adj[fill[a]] = b;
-                        fill[a] += 1;
-                    }
-                }
-            }
-        }
-        // Sort and dedup each list in place, compacting.
-        let mut ptr = vec![0usize; nodes + 1];
-        let mut out = 0;
-        for i in 0..nodes {
-            let (lo, hi) = (count[i], fill[i]);
-            adj[lo..hi].sort_unstable();
-            let mut last = usize::MAX;
-            for k in lo..hi {
-                let b = adj[k];
-                if b != last {
-                    adj[out] = b;
-                    out += 1;
-                    last = b;
-                }
-            }
-            ptr[i + 1] = out;
-        }
-        adj.truncate(out);
-        Ok(Self { ptr, adj })
-    }
-
-    fn neighbours(&self, i: usize) -> &[usize] {
-        &self.adj[self.ptr[i]..self.ptr[i + 1]]
     }
 }
 
