@@ -1,8 +1,8 @@
 //! Geometric nested dissection (`facegear::fe::ordering`) as the fill-reducing ordering
 //! of the native sparse Cholesky: a valid permutation of the free dofs, the same
 //! solution as with AMD (to 1e-10 relative) on a box cantilever and on a face-gear
-//! member mesh, less fill than AMD on a 20^3 box and on both gear members over a sweep of densities, and the same
-//! order for 1 and 2 rayon threads.
+//! member mesh, less fill than AMD on a 20^3 box and on both gear members over a sweep
+//! of densities, and the same order for 1 and 2 rayon threads.
 
 mod common;
 use common::seed_drive as drive;

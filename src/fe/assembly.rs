@@ -69,9 +69,9 @@ pub struct LinearSystem {
 /// Elements per rayon task: large enough to amortize, small enough to balance.
 const CHUNK: usize = 64;
 
-/// Elements whose entries are held at once before they are summed (bounds the memory
-/// of the parallel element matrices to a few tens of MB).
-const BLOCK: usize = 16_384;
+/// Upper-triangle entries held at once before they are summed: 16 bytes each, so the
+/// parallel element matrices take at most 64 MB (13,333 C3D8 or 2,185 C3D20 elements).
+const BLOCK_ENTRIES: usize = 4_000_000;
 
 /// The upper-triangle pattern of $K_{ff}$: column $c_j$ (the free dof of node $b$)
 /// holds the free rows $r_i \le c_j$ of every node sharing an element with $b$ (and
@@ -197,7 +197,8 @@ where
                 .unwrap_or_else(|i| i.min(rows.len() - 1))
     };
     type Chunk = (Vec<(usize, f64)>, Vec<(usize, f64)>);
-    for (b, block) in elements.chunks(BLOCK).enumerate() {
+    let block_len = (BLOCK_ENTRIES / ((3 * N) * (3 * N + 1) / 2)).max(CHUNK);
+    for (b, block) in elements.chunks(block_len).enumerate() {
         let chunks: Vec<Chunk> = block
             .par_chunks(CHUNK)
             .enumerate()
@@ -206,7 +207,7 @@ where
                 let mut lift = Vec::new();
                 for (k, conn) in chunk.iter().enumerate() {
                     let x = conn.map(|n| nodes[n]);
-                    let ke = element(&x, &d, b * BLOCK + c * CHUNK + k)?;
+                    let ke = element(&x, &d, b * block_len + c * CHUNK + k)?;
                     let dofs: Vec<usize> = (0..3 * N).map(|i| 3 * conn[i / 3] + i % 3).collect();
                     for (j, &dj) in dofs.iter().enumerate() {
                         match equation[dj] {

@@ -21,9 +21,9 @@
 //!    mean radius) and the radius from it. Both members' axes are $z$ in their own
 //!    frames, so the last two cut between teeth and across the rim, where a plane of a
 //!    curved sector crosses whole sections. For each coordinate every cut position
-//!    leaving at least `MIN_SHARE` (30 %) of $S$ on either side is scored at once (difference
-//!    arrays over the ranks of each node's neighbours) by $s/(4f(1-f))^2$, $s$ the
-//!    smaller one-sided boundary and $f$ the lower share, and the best is kept.
+//!    leaving at least `MIN_SHARE` (30 %) of $S$ on either side is scored at once
+//!    (difference arrays over the ranks of each node's neighbours) by $s/(4f(1-f))^2$,
+//!    $s$ the smaller one-sided boundary and $f$ the lower share; the best is kept.
 //! 3. That cut's separator $C$ is the minimum vertex cover of the bipartite graph of the
 //!    edges between the two halves $A$ and $B$ (`vertex_cover`: Hopcroft-Karp and
 //!    König, the edge-to-vertex separator step of graph partitioners such as METIS),
@@ -172,7 +172,8 @@ struct Dissection {
 }
 
 impl Dissection {
-    /// The coordinates by decreasing extent over `set` (the first `candidates`).
+    /// The cut coordinates of `set`: the cartesian axes by decreasing extent, then the
+    /// arc length (3) and the radius (4).
     fn axes(&self, set: &[usize]) -> [usize; 5] {
         let mut lo = [f64::INFINITY; 5];
         let mut hi = [f64::NEG_INFINITY; 5];
