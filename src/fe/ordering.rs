@@ -307,11 +307,7 @@ impl Dissection {
                 }
             }
         }
-        Cut {
-            order,
-            mid: best.1,
-            cost: best.0,
-        }
+        Cut { order, mid: best.1 }
     }
 
     /// Labels the halves of `cut` `lo_id` and `hi_id` and returns its separator: the
@@ -319,13 +315,8 @@ impl Dissection {
     /// ([`min_vertex_cover`] of the boundary's bipartite graph), never larger than
     /// either half's boundary layer, ascending.
     fn separator(&self, cut: &Cut, lo_id: u64, hi_id: u64) -> Vec<usize> {
+        self.label_halves(cut, lo_id, hi_id);
         let (lower, upper) = cut.order.split_at(cut.mid);
-        for &n in lower {
-            self.label[n].store(lo_id, AtomicOrdering::Relaxed);
-        }
-        for &n in upper {
-            self.label[n].store(hi_id, AtomicOrdering::Relaxed);
-        }
         let across = |n: usize, other: u64| {
             self.graph
                 .neighbours(n)
@@ -358,6 +349,17 @@ impl Dissection {
         separator
     }
 
+    /// Labels the lower half of `cut` `lo_id` and the upper half `hi_id`.
+    fn label_halves(&self, cut: &Cut, lo_id: u64, hi_id: u64) {
+        let (lower, upper) = cut.order.split_at(cut.mid);
+        for &n in lower {
+            self.label[n].store(lo_id, AtomicOrdering::Relaxed);
+        }
+        for &n in upper {
+            self.label[n].store(hi_id, AtomicOrdering::Relaxed);
+        }
+    }
+
     /// The elimination order of `set` (tree id `id`, its nodes labelled `id`).
     fn order(&self, set: Vec<usize>, id: u64) -> Vec<usize> {
         if set.len() <= self.params.leaf_size.max(1) || id >= 1 << 62 {
@@ -376,9 +378,6 @@ impl Dissection {
                 (axes[k], [axes[0], axes[1], axes[2]])
             };
             let cut = self.cut_along(&set, id, key);
-            if !cut.cost.is_finite() {
-                continue;
-            }
             let separator = self.separator(&cut, lo_id, hi_id);
             let cost = cut_cost(separator.len(), cut.mid, set.len());
             for &n in &set {
@@ -391,7 +390,7 @@ impl Dissection {
         let Some((_, cut, separator)) = best else {
             return self.leaf(set);
         };
-        self.separator(&cut, lo_id, hi_id);
+        self.label_halves(&cut, lo_id, hi_id);
         for &n in &separator {
             self.label[n].store(SEPARATED, AtomicOrdering::Relaxed);
         }
@@ -430,7 +429,6 @@ fn cut_cost(size: usize, mid: usize, n: usize) -> f64 {
 struct Cut {
     order: Vec<usize>,
     mid: usize,
-    cost: f64,
 }
 
 /// Geometric nested dissection of a hexahedral mesh (see the module doc): the node
