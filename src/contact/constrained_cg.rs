@@ -551,13 +551,29 @@ fn equality_solve(
         par,
         MemStack::new(&mut mem),
     );
+    let y1: Vec<f64> = (0..n).map(|p| rhs[(p, 0)]).collect();
+    let y2: Vec<f64> = (0..n).map(|p| rhs[(p, 1)]).collect();
+    bordered_solution(set, h, &y1, &y2, moment)
+}
+
+/// The equality problem's solution from $y_1 = A_{SS}^{-1}h_S$ and
+/// $y_2 = -A_{SS}^{-1}g^0_S$ (both in the order of `set`): $\theta = (M - h_S^\top
+/// y_2)/(h_S^\top y_1)$, $F_S = y_2 + \theta y_1$; `None` when not finite. Shared with
+/// [`crate::stiffness::active_set`], whose factor is updated instead of refactored.
+pub(crate) fn bordered_solution(
+    set: &[usize],
+    h: &[f64],
+    y1: &[f64],
+    y2: &[f64],
+    moment: f64,
+) -> Option<(Vec<f64>, f64)> {
     let (mut hy1, mut hy2) = (0.0, 0.0);
     for (p, &i) in set.iter().enumerate() {
-        hy1 += h[i] * rhs[(p, 0)];
-        hy2 += h[i] * rhs[(p, 1)];
+        hy1 += h[i] * y1[p];
+        hy2 += h[i] * y2[p];
     }
     let theta = (moment - hy2) / hy1;
-    let fs: Vec<f64> = (0..n).map(|p| rhs[(p, 1)] + theta * rhs[(p, 0)]).collect();
+    let fs: Vec<f64> = y2.iter().zip(y1).map(|(b, a)| b + theta * a).collect();
     (theta.is_finite() && fs.iter().all(|v| v.is_finite())).then_some((fs, theta))
 }
 

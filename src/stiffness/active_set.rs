@@ -34,6 +34,7 @@
 use nalgebra::DMatrix;
 
 use super::StiffnessError;
+use crate::contact::constrained_cg::bordered_solution;
 use crate::math::UpdatedCholesky;
 
 /// Result of the contact solve.
@@ -160,9 +161,9 @@ pub fn solve_contact(
     })
 }
 
-/// The equality problem on the factor's set (module doc): $y_1 = A_{SS}^{-1}h_S$,
-/// $y_2 = -A_{SS}^{-1}g^0_S$, $\theta = (T - h_S^\top y_2)/(h_S^\top y_1)$,
-/// $F_S = y_2 + \theta y_1$, in the factor's order; `None` when not finite.
+/// The equality problem on the factor's set (module doc), in the factor's order:
+/// $y_1 = A_{SS}^{-1}h_S$ and $y_2 = -A_{SS}^{-1}g^0_S$ by the updated factor, then
+/// [`bordered_solution`]; `None` when not finite.
 fn equality_step(
     factor: &UpdatedCholesky,
     g0: &[f64],
@@ -174,14 +175,7 @@ fn equality_step(
     let mut y2: Vec<f64> = s.iter().map(|&i| -g0[i]).collect();
     factor.solve_in_place(&mut y1);
     factor.solve_in_place(&mut y2);
-    let (mut hy1, mut hy2) = (0.0, 0.0);
-    for (p, &i) in s.iter().enumerate() {
-        hy1 += h[i] * y1[p];
-        hy2 += h[i] * y2[p];
-    }
-    let theta = (torque - hy2) / hy1;
-    let fs: Vec<f64> = y2.iter().zip(&y1).map(|(a, b)| a + theta * b).collect();
-    (theta.is_finite() && fs.iter().all(|v| v.is_finite())).then_some((fs, theta))
+    bordered_solution(s, h, &y1, &y2, torque)
 }
 
 /// $g_i = g^0_i - \theta h_i + (AF)_i$. Most forces are zero (open points), so $AF$ is
