@@ -20,6 +20,7 @@ use rayon::prelude::*;
 
 use super::path::PathTable;
 use crate::geometry::ParametricSurface;
+use crate::math::bilinear::inverse_bilinear;
 use crate::stiffness::candidates::{ContactGeometry, bilinear_weights};
 use crate::tca::MeshPlacement;
 
@@ -171,30 +172,6 @@ impl PinionFaceIndex {
         }
         None
     }
-}
-
-/// $(\xi, \eta)$ with $\sum_a N_a(\xi,\eta)\,c_a = x$ on a plane quad (Newton).
-pub(crate) fn inverse_bilinear(c: &[Vector2<f64>; 4], x: &Vector2<f64>) -> Option<Vector2<f64>> {
-    let sign = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
-    let mut s = Vector2::zeros();
-    for _ in 0..30 {
-        let (mut p, mut dx, mut de) = (Vector2::zeros(), Vector2::zeros(), Vector2::zeros());
-        for (k, (a, b)) in sign.iter().enumerate() {
-            p += c[k] * ((1.0 + a * s.x) * (1.0 + b * s.y) / 4.0);
-            dx += c[k] * (a * (1.0 + b * s.y) / 4.0);
-            de += c[k] * (b * (1.0 + a * s.x) / 4.0);
-        }
-        let j = nalgebra::Matrix2::from_columns(&[dx, de]);
-        let step = j.try_inverse()? * (p - x);
-        s -= step;
-        if s.amax() > 3.0 {
-            return None;
-        }
-        if step.norm() < 1e-13 {
-            return Some(s);
-        }
-    }
-    None
 }
 
 /// What the grids of every position share: the contact geometry and its pinion face

@@ -20,7 +20,7 @@
 
 use nalgebra::Vector2;
 
-use super::grid::inverse_bilinear;
+use crate::math::bilinear::inverse_bilinear;
 use crate::stiffness::candidates::bilinear_weights;
 
 use super::model::LtcaModel;

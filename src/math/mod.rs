@@ -1,11 +1,12 @@
 //! Numerical building blocks shared by every later stage: tolerances, root finders,
-//! rotations, Gauss-Legendre quadrature and the involute function, and the payload of
+//! rotations, the bilinear quadrilateral, Gauss-Legendre quadrature and the involute function, and the payload of
 //! an input constant out of its range ([`InvalidValue`]), and the mean, min and max of
 //! a series ([`SeriesStats`]).
 //!
 //! Nothing here knows about gears beyond the involute function
 //! $\operatorname{inv}\alpha = \tan\alpha - \alpha$.
 
+pub mod bilinear;
 pub mod elliptic;
 pub mod fourier;
 pub mod invalid;

@@ -5,7 +5,11 @@
 //! a surface-to-surface contact pair, so that a contact pressure is integrated over the
 //! faces rather than lumped at nodes. A point carries the force $F_i = p_i A_i$
 //! ($A_i$ its Gauss weight times $|X_\xi \times X_\eta|$) and spreads it over the face's
-//! four nodes with the bilinear weights $N_a(\xi,\eta)$. Placed in Sf at $\phi_1$ and
+//! four nodes with the bilinear weights $N_a(\xi,\eta)$. For a comparison with
+//! CalculiX on the faceted gaps the points can instead be ccx's own
+//! ([`ContactSampling::FaceIntersections`], [`super::face_intersections`]): on coarse
+//! facets the first-contact rotation is the minimum of the sampled gaps, and four
+//! Gauss points per face find it at several times ccx's. Placed in Sf at $\phi_1$ and
 //! taken into the face-gear frame S2 at $\phi_2$, its opposing point is found in two
 //! stages:
 //! 1. on the face gear's **mesh**: the nearest face-gear flank node (a uniform grid of
@@ -43,6 +47,7 @@ use crate::geometry::extruded::ExtrudedSurface;
 use crate::geometry::face_gear::FaceGearSurface;
 use crate::geometry::sampling::Region;
 use crate::geometry::surface::ParametricSurface;
+use crate::math::bilinear::point_and_tangents;
 use crate::mesh::MemberMesh;
 use crate::mesh::topology::FACES;
 use crate::tca::MeshPlacement;
@@ -55,6 +60,17 @@ pub enum GapGeometry {
     Exact,
     /// The faceted face-gear mesh (bilinear faces), as a contact solver on the mesh sees it.
     Mesh,
+}
+
+/// How the candidate points sample the pinion's flank faces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ContactSampling {
+    /// `points_per_edge` x `points_per_edge` Gauss points per face.
+    #[default]
+    Gauss,
+    /// CalculiX's surface-to-surface points: seven per triangle of each face's overlap
+    /// with the opposing face-gear faces ([`super::face_intersections`]).
+    FaceIntersections,
 }
 
 /// One candidate contact point at a mesh position.
@@ -185,7 +201,7 @@ pub(crate) fn bilinear_closest(
     let dxe = (x[0].coords - x[1].coords + x[2].coords - x[3].coords) / 4.0;
     let mut s = Vector2::zeros();
     for _ in 0..30 {
-        let (pt, dx, de) = bilinear_eval(x, &s);
+        let (pt, dx, de) = point_and_tangents(x, &s);
         let r = pt - p;
         let g = Vector2::new(dx.dot(&r), de.dot(&r));
         let hm = Matrix2::new(
@@ -198,7 +214,7 @@ pub(crate) fn bilinear_closest(
         s -= step;
         s = s.map(|v| v.clamp(-2.0, 2.0));
         if step.norm() < 1e-13 {
-            return Some((s, bilinear_eval(x, &s).0));
+            return Some((s, point_and_tangents(x, &s).0));
         }
     }
     None
@@ -283,8 +299,10 @@ pub struct ContactGeometry<'a> {
     pub pinion_flanks: FlankSet,
     pub face_gear_flanks: FlankSet,
     pub side: Side,
-    /// Gauss points per face edge.
+    /// Gauss points per face edge (with [`ContactSampling::Gauss`]).
     pub points_per_edge: usize,
+    /// How the pinion faces are sampled.
+    pub sampling: ContactSampling,
     deviation: &'a dyn FlankDeviation,
     pub(crate) pinion_surfaces: ToothSurfaces<ExtrudedSurface<InvoluteCurve>>,
     pub(crate) face_gear_surfaces: ToothSurfaces<FaceGearSurface>,
@@ -312,23 +330,6 @@ pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
             vec![(-b, wb), (-a, wa), (a, wa), (b, wb)]
         }
     }
-}
-
-/// The point, the derivatives and the weights of a bilinear face at $(\xi, \eta)$.
-fn bilinear_eval(
-    x: &[Point3<f64>; 4],
-    s: &Vector2<f64>,
-) -> (Point3<f64>, Vector3<f64>, Vector3<f64>) {
-    let sign = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
-    let mut pt = Vector3::zeros();
-    let (mut dx, mut de) = (Vector3::zeros(), Vector3::zeros());
-    for (k, (a, b)) in sign.iter().enumerate() {
-        let c = x[k].coords;
-        pt += c * ((1.0 + a * s.x) * (1.0 + b * s.y) / 4.0);
-        dx += c * (a * (1.0 + b * s.y) / 4.0);
-        de += c * (b * (1.0 + a * s.x) / 4.0);
-    }
-    (Point3::from(pt), dx, de)
 }
 
 /// Newton for the point of `surface` closest to `q` from `start`: its parameters and
@@ -410,6 +411,7 @@ impl<'a> ContactGeometry<'a> {
             face_gear_flanks,
             side,
             points_per_edge,
+            sampling: ContactSampling::default(),
             deviation,
             pinion_surfaces,
             face_gear_surfaces,
@@ -484,7 +486,7 @@ impl<'a> ContactGeometry<'a> {
         let pf = &self.pinion_flanks;
         let quad = pf.faces[face];
         let x = quad.map(|n| self.pinion.nodes[n]);
-        let (p_mesh, dx, de) = bilinear_eval(&x, &xi);
+        let (p_mesh, dx, de) = point_and_tangents(&x, &xi);
         let pw = bilinear_weights(&xi);
         let pn = quad.map(|n| &pf.nodes[pf.index[&n]]);
         // Exact pinion point at the interpolated surface parameters.
@@ -546,6 +548,73 @@ impl<'a> ContactGeometry<'a> {
         })
     }
 
+    /// The face-gear flank faces near pinion face `face` placed at $(\phi_1, \phi_2)$
+    /// (S2): those with a node in the grid cells around the face, within one face edge
+    /// of it along their normal, as corners and unit normals out of the face gear.
+    fn faces_near(&self, slave: &[Point3<f64>; 4]) -> Vec<([Point3<f64>; 4], Vector3<f64>)> {
+        let lo = slave.iter().fold([i64::MAX; 3], |m, p| {
+            let c = cell_of(p, self.cell);
+            [m[0].min(c[0]), m[1].min(c[1]), m[2].min(c[2])]
+        });
+        let hi = slave.iter().fold([i64::MIN; 3], |m, p| {
+            let c = cell_of(p, self.cell);
+            [m[0].max(c[0]), m[1].max(c[1]), m[2].max(c[2])]
+        });
+        let fs = &self.face_gear_flanks;
+        let mut faces = std::collections::BTreeSet::new();
+        for i in lo[0] - 1..=hi[0] + 1 {
+            for j in lo[1] - 1..=hi[1] + 1 {
+                for k in lo[2] - 1..=hi[2] + 1 {
+                    for &n in self.grid.get(&[i, j, k]).into_iter().flatten() {
+                        if let Some(f) = fs.node_faces.get(&fs.nodes[n].node) {
+                            faces.extend(f.iter().copied());
+                        }
+                    }
+                }
+            }
+        }
+        let centre = slave.iter().map(|p| p.coords).sum::<Vector3<f64>>() / 4.0;
+        faces
+            .into_iter()
+            .filter_map(|f| {
+                let quad = fs.faces[f];
+                let y = quad.map(|n| self.face_gear.nodes[n]);
+                let mut normal = (y[2] - y[0]).cross(&(y[3] - y[1])).normalize();
+                let inward: Vector3<f64> = quad.iter().map(|n| fs.nodes[fs.index[n]].inward).sum();
+                if normal.dot(&inward) > 0.0 {
+                    normal = -normal;
+                }
+                let mid = y.iter().map(|p| p.coords).sum::<Vector3<f64>>() / 4.0;
+                ((centre - mid).dot(&normal).abs() < self.cell).then_some((y, normal))
+            })
+            .collect()
+    }
+
+    /// CalculiX's integration points $(\xi, \eta)$ and reference weights of pinion face
+    /// `face` at $(\phi_1, \phi_2)$ ([`super::face_intersections`]).
+    fn intersection_points(
+        &self,
+        placement: &MeshPlacement,
+        phi1: f64,
+        phi2: f64,
+        face: usize,
+    ) -> Vec<(Vector2<f64>, f64)> {
+        let pf = &self.pinion_flanks;
+        let quad = pf.faces[face];
+        let to_s2 = |p: &Point3<f64>| {
+            placement.fixed_to_face_gear(&placement.pinion_to_fixed(p, phi1), phi2)
+        };
+        let slave = quad.map(|n| to_s2(&self.pinion.nodes[n]));
+        // Out of the pinion's material, toward the face gear.
+        let c = self.pinion.nodes[quad[0]];
+        let out: Vector3<f64> = -quad
+            .iter()
+            .map(|n| pf.nodes[pf.index[n]].inward)
+            .sum::<Vector3<f64>>();
+        let toward = to_s2(&(c + out)) - to_s2(&c);
+        super::face_intersections::slave_face_points(&slave, &toward, &self.faces_near(&slave))
+    }
+
     /// The candidate points at $(\phi_1, \phi_2)$ (position `position`, for messages):
     /// every pinion flank Gauss point facing a face-gear flank with
     /// $g - \theta_0 h <$ `cutoff`, and $\theta_0$. The pinion axis sense is the one
@@ -561,24 +630,38 @@ impl<'a> ContactGeometry<'a> {
     ) -> Result<(Vec<ContactPoint>, f64), StiffnessError> {
         let o1 = placement.pinion_to_fixed(&self.pinion.axis_point, phi1);
         let a1 = placement.pinion_rotation(phi1) * self.pinion.axis;
-        let gauss = gauss_legendre(self.points_per_edge);
-        let per_face = gauss.len() * gauss.len();
-        let all: Vec<Option<ContactPoint>> = (0..self.pinion_flanks.faces.len() * per_face)
-            .into_par_iter()
-            .map(|k| {
-                let (face, g) = (k / per_face, k % per_face);
-                let ((a, wa), (b, wb)) = (gauss[g / gauss.len()], gauss[g % gauss.len()]);
-                self.point(
-                    placement,
-                    phi1,
-                    phi2,
-                    (o1, a1),
-                    face,
-                    Vector2::new(a, b),
-                    wa * wb,
-                )
-            })
-            .collect();
+        let all: Vec<Option<ContactPoint>> = match self.sampling {
+            ContactSampling::Gauss => {
+                let gauss = gauss_legendre(self.points_per_edge);
+                let per_face = gauss.len() * gauss.len();
+                (0..self.pinion_flanks.faces.len() * per_face)
+                    .into_par_iter()
+                    .map(|k| {
+                        let (face, g) = (k / per_face, k % per_face);
+                        let ((a, wa), (b, wb)) = (gauss[g / gauss.len()], gauss[g % gauss.len()]);
+                        self.point(
+                            placement,
+                            phi1,
+                            phi2,
+                            (o1, a1),
+                            face,
+                            Vector2::new(a, b),
+                            wa * wb,
+                        )
+                    })
+                    .collect()
+            }
+            ContactSampling::FaceIntersections => (0..self.pinion_flanks.faces.len())
+                .into_par_iter()
+                .flat_map_iter(|face| {
+                    self.intersection_points(placement, phi1, phi2, face)
+                        .into_iter()
+                        .map(move |(xi, w)| {
+                            self.point(placement, phi1, phi2, (o1, a1), face, xi, w)
+                        })
+                })
+                .collect(),
+        };
         let mut pts: Vec<ContactPoint> = all.into_iter().flatten().collect();
         // Keep only the points that face the face gear closely (one face edge).
         pts.retain(|p| p.gap(geometry).abs() < self.cell);

@@ -23,12 +23,13 @@ pub mod calculix;
 pub mod candidates;
 pub mod curve;
 mod error;
+pub mod face_intersections;
 pub mod loaded;
 pub mod penalty;
 pub mod tooth_stress;
 
 pub use active_set::{ContactSolution, solve_contact};
-pub use candidates::{ContactGeometry, ContactPoint, GapGeometry};
+pub use candidates::{ContactGeometry, ContactPoint, ContactSampling, GapGeometry};
 pub use curve::{StiffnessCurve, StiffnessOptions, mesh_stiffness_curve};
 pub use error::StiffnessError;
 pub use loaded::{
