@@ -58,10 +58,13 @@ impl PhasePeaks {
 
 /// Bytes of the stiffness solve per equations^(4/3): the factors of both bodies (the
 /// fill of a nested-dissection Cholesky of a 3-D mesh grows as $n^{4/3}$, George 1973)
-/// with their assembly, the condensed blocks and the contact. Measured: the seed model
-/// (5 + 5 teeth, 51x81x4, 972,504 equations) peaks at 9.75 GB in the factorization
-/// and 10.98 GB over the whole `stiffness` run (`/usr/bin/time -v`), 114 x 972,504^(4/3).
-pub const SOLVE_BYTES_COEFF: f64 = 114.0;
+/// with their assembly, the condensed blocks and the contact. Measured with the
+/// five-coordinate dissection ([`super::ordering`], nnz(L) 9.0e8 for both members):
+/// `facegear stress --positions 2` on the seed model (5 + 5 teeth, 51x81x4, 972,504
+/// equations, both factors held) peaks at 8,711,800 kB (`/usr/bin/time -v`), 92.6 x
+/// 972,504^(4/3); 100 leaves 8 % above it. (With the older ordering, nnz(L) 1.1e9,
+/// the same model peaked at 10.98 GB, 114 x.)
+pub const SOLVE_BYTES_COEFF: f64 = 100.0;
 
 /// Estimated peak memory (bytes) of factoring and condensing models with `equations`
 /// equations in all, both factors held, before any assembly.
@@ -79,8 +82,7 @@ pub fn solve_bytes_estimate(equations: f64) -> f64 {
 /// `factor_peak_memory_mb`; the condensation 4,632 MB, the contact 763 MB), 52.2 and
 /// 50.5 x 972,504^(4/3). 55 leaves 9 % above the last, 5 % above the first. (Before the
 /// new dissection, nnz(L) 1.1e9, the same model peaked at 5,575..5,639 MB released and
-/// 10,753..10,779 MB with both factors held, [`SOLVE_BYTES_COEFF`], which is kept from
-/// that measurement and so overestimates now.)
+/// 10,753..10,779 MB with both factors held.)
 pub const RELEASED_SOLVE_BYTES_COEFF: f64 = 55.0;
 
 /// Estimated peak memory (bytes) of the released solve of models with `equations`
@@ -95,13 +97,11 @@ mod tests {
 
     #[test]
     fn the_estimate_covers_the_measured_seed_run() {
-        // Measured peak of the seed `stiffness` run (10,979,956 kB, /usr/bin/time -v).
-        let measured = 10_979_956.0 * 1024.0;
+        // Measured peak of the seed `stress --positions 2` run (8,711,800 kB,
+        // /usr/bin/time -v), both factors held.
+        let measured = 8_711_800.0 * 1024.0;
         let e = solve_bytes_estimate(972_504.0);
-        assert!(
-            e >= 0.95 * measured && e <= 1.25 * measured,
-            "{e} vs {measured}"
-        );
+        assert!(e >= measured && e <= 1.15 * measured, "{e} vs {measured}");
         // Eight times the equations: 16 times the memory.
         let r = solve_bytes_estimate(8.0 * 972_504.0) / e;
         assert!((r - 16.0).abs() < 1e-9, "{r}");
