@@ -431,3 +431,32 @@ fn messages_have_no_doubled_prefix() {
         assert!(!err.contains(a), "{a}{b}: {err}");
     }
 }
+
+/// The native half of `--compare-ccx` samples ccx's face intersections (about 25
+/// points per Gauss point): a density whose position 0 would need more points than the
+/// dense influence matrix may hold is refused after meshing, before any FE work, with
+/// the count and the limit, and leaves no folder.
+#[test]
+fn a_comparison_with_too_many_contact_points_is_refused_before_the_fe_work() {
+    let c = Case::new();
+    let err = c.refused(
+        &[
+            "stiffness",
+            "--compare-ccx",
+            "--density",
+            "48x75x3",
+            "--teeth",
+            "3",
+            "--positions",
+            "2",
+            "--fourier-order",
+            "0",
+        ],
+        &[
+            "candidate contact points",
+            "above the limit of 32768",
+            "--density",
+        ],
+    );
+    assert!(!err.contains("factor"), "{err}");
+}

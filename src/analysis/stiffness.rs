@@ -6,8 +6,11 @@
 //!
 //! With `compare_ccx` position 0 is also solved by CalculiX from the deck of the same
 //! meshes (in a staging work folder), and natively on the same model: the faceted
-//! gaps, the deck's penalty law and ccx's C3D8I. The curve itself uses the exact flank
-//! surfaces for the gaps.
+//! gaps, the deck's penalty law, ccx's C3D8I and ccx's contact integration points
+//! ([`crate::stiffness::ContactSampling::FaceIntersections`]; a model whose position 0
+//! would need more than [`crate::stiffness::loaded::MAX_CONTACT_POINTS`] of them is
+//! refused before any FE work). The curve itself uses the exact flank surfaces for the
+//! gaps.
 
 use super::{AnalysisError, WearLifeOptions, wear_life};
 use crate::fe::ElementKind;
@@ -18,8 +21,8 @@ use crate::mesh::assembly::mesh_angles;
 use crate::mesh::{MemberMesh, MeshOptions, MeshPosition, mesh_face_gear, mesh_pinion};
 use crate::stiffness::calculix::run_calculix_with_timeout;
 use crate::stiffness::{
-    ContactModel, ContactOptions, FactorRetention, GapGeometry, LocalCompliance, StiffnessCurve,
-    StiffnessOptions, mesh_stiffness_curve,
+    ContactModel, ContactOptions, ContactSampling, FactorRetention, GapGeometry, LocalCompliance,
+    StiffnessCurve, StiffnessOptions, mesh_stiffness_curve,
 };
 use crate::tca::{MeshPlacement, TcaOptions, TcaResult, run_tca};
 use crate::wear::{WearMap, WearOptions, WearResult};
@@ -138,6 +141,12 @@ fn run_curve(
         deviation,
         retention,
         progress,
+        |model| {
+            if compare {
+                check_comparison_points(drive, tca, settings, model)?;
+            }
+            Ok(())
+        },
         |model, members, curve| {
             let curve_seconds = started.elapsed().as_secs_f64();
             let ccx = if compare {
@@ -171,9 +180,11 @@ fn run_curve(
     )
 }
 
-/// Meshes both members with `deviation`, factors them (keeping the factors or not by
-/// `retention`), solves the loaded contact over the cycle and hands the model, the
-/// meshes and the curve to `then`.
+/// Meshes both members with `deviation`, checks the model with `before_curve` (no FE
+/// work done yet), factors them (keeping the factors or not by `retention`), solves the
+/// loaded contact over the cycle and hands the model, the meshes and the curve to
+/// `then`.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn with_curve<R>(
     drive: &FaceGearDrive,
     tca: &TcaResult,
@@ -181,6 +192,7 @@ pub(crate) fn with_curve<R>(
     deviation: &dyn FlankDeviation,
     retention: FactorRetention,
     progress: &mut dyn FnMut(usize, usize),
+    before_curve: impl FnOnce(&mut ContactModel<'_>) -> Result<(), AnalysisError>,
     then: impl FnOnce(
         &mut ContactModel<'_>,
         (&MemberMesh, &MemberMesh),
@@ -199,12 +211,58 @@ pub(crate) fn with_curve<R>(
         settings.points_per_edge,
     )?;
     model.set_factor_retention(retention);
+    before_curve(&mut model)?;
     let curve = mesh_stiffness_curve(&mut model, drive, tca, &settings.options, progress)?;
     then(&mut model, (&pinion, &face_gear), curve)
 }
 
+/// The native half of the comparison: position 0 with the faceted gaps and ccx's
+/// sampling of the contact (seven points per triangle of each pinion face's overlap
+/// with the face-gear faces, [`crate::stiffness::face_intersections`]), so that both
+/// solvers integrate the same gaps at the same points.
+fn comparison_options(
+    drive: &FaceGearDrive,
+    tca: &TcaResult,
+    settings: &StiffnessSettings,
+) -> Result<(ContactOptions, MeshPlacement, f64, f64), AnalysisError> {
+    let position = MeshPosition {
+        k: 0,
+        of: settings.options.positions,
+    };
+    let (phi1, phi2) = mesh_angles(drive, tca, position)?;
+    let mut same = settings.options.contact;
+    same.gaps = GapGeometry::Mesh;
+    Ok((
+        same,
+        MeshPlacement::new(drive, &tca.options.misalignment),
+        phi1,
+        phi2,
+    ))
+}
+
+/// Refuses, before any FE work, a comparison whose native half would hold more than
+/// [`crate::stiffness::loaded::MAX_CONTACT_POINTS`] points.
+fn check_comparison_points(
+    drive: &FaceGearDrive,
+    tca: &TcaResult,
+    settings: &StiffnessSettings,
+    model: &mut ContactModel<'_>,
+) -> Result<(), AnalysisError> {
+    let (same, placement, phi1, phi2) = comparison_options(drive, tca, settings)?;
+    let sampling = std::mem::replace(
+        &mut model.geometry.sampling,
+        ContactSampling::FaceIntersections,
+    );
+    let points = model
+        .geometry
+        .candidates(&placement, phi1, phi2, same.gaps, same.cutoff, 0);
+    model.geometry.sampling = sampling;
+    crate::stiffness::loaded::check_contact_points(0, points?.0.len())?;
+    Ok(())
+}
+
 /// Position 0 solved by CalculiX from the deck of the meshes and natively on the same
-/// model (faceted gaps, the deck's penalty law).
+/// model (faceted gaps, the deck's penalty law, ccx's integration points).
 fn compare_ccx(
     drive: &FaceGearDrive,
     tca: &TcaResult,
@@ -216,11 +274,14 @@ fn compare_ccx(
         k: 0,
         of: settings.options.positions,
     };
-    let (phi1, phi2) = mesh_angles(drive, tca, position)?;
-    let mut same = settings.options.contact;
-    same.gaps = GapGeometry::Mesh;
-    let placement = MeshPlacement::new(drive, &tca.options.misalignment);
-    let native = model.solve_position(&placement, phi1, phi2, &same, 0)?;
+    let (same, placement, phi1, phi2) = comparison_options(drive, tca, settings)?;
+    let sampling = std::mem::replace(
+        &mut model.geometry.sampling,
+        ContactSampling::FaceIntersections,
+    );
+    let native = model.solve_position(&placement, phi1, phi2, &same, 0);
+    model.geometry.sampling = sampling;
+    let native = native?;
     let mut deck = DeckOptions::new(
         drive.pair.material.youngs_modulus_mpa,
         drive.pair.material.poisson_ratio,

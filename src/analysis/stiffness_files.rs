@@ -21,8 +21,9 @@
 //!
 //! With `--compare-ccx` position 0 is also solved by CalculiX from the deck of the
 //! same meshes (in a temporary folder), and natively on the same model: the faceted
-//! gaps, the deck's penalty law and ccx's C3D8I. The curve itself uses the exact
-//! flank surfaces for the gaps.
+//! gaps, the deck's penalty law, ccx's C3D8I and ccx's contact integration points. The
+//! curve itself uses the exact flank surfaces for the gaps and 2 x 2 Gauss points per
+//! pinion face.
 
 use super::{AnalysisError, CurveRun, FaceGearStiffness};
 use crate::io::csv_table::CsvTable;

@@ -247,6 +247,7 @@ fn run_state(
         deviation,
         FactorRetention::Keep,
         progress,
+        |_| Ok(()),
         |model, (p, g), curve| {
             let pinion = member_stress(model, p, &curve, true)?;
             let face_gear = member_stress(model, g, &curve, false)?;

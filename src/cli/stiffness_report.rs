@@ -20,7 +20,8 @@ pub struct StiffnessArgs {
     /// Fourier order of the k_m(t) fit.
     #[arg(long = "fourier-order", default_value_t = 4)]
     pub fourier_order: usize,
-    /// Also solve position 0 with CalculiX (`ccx` on PATH) and compare.
+    /// Also solve position 0 with CalculiX (`ccx` on PATH) and natively on the same model
+    /// (the deck's faceted gaps, element and contact points), and compare.
     #[arg(long = "compare-ccx")]
     pub compare_ccx: bool,
     /// Wall-time limit of the ccx run, s (it is stopped beyond).

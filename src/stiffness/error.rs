@@ -37,6 +37,19 @@ pub enum StiffnessError {
         approach_mm: f64,
         cutoff_mm: f64,
     },
+    /// More candidate points than the dense influence matrix may hold.
+    #[error(
+        "mesh position {position}: {points} candidate contact points, above the limit of {limit} \
+         (their dense influence matrix would need {matrix_gb:.1} GB); use a coarser --density or \
+         fewer --teeth (the CalculiX comparison samples ccx's face intersections, about 25 \
+         points per Gauss point)"
+    )]
+    TooManyContactPoints {
+        position: usize,
+        points: usize,
+        limit: usize,
+        matrix_gb: f64,
+    },
     /// The active-set iteration did not settle.
     #[error(
         "contact active set did not converge in {iterations} iterations ({active} active points, \

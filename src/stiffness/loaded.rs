@@ -369,6 +369,23 @@ struct PlannedCandidates {
     theta0: f64,
 }
 
+/// Most candidate points of one position: their dense influence matrix (8 bytes per
+/// entry) stays within 8.6 GB.
+pub const MAX_CONTACT_POINTS: usize = 32_768;
+
+/// Refuses more than [`MAX_CONTACT_POINTS`] candidate points at `position`.
+pub fn check_contact_points(position: usize, points: usize) -> Result<(), StiffnessError> {
+    if points > MAX_CONTACT_POINTS {
+        return Err(StiffnessError::TooManyContactPoints {
+            position,
+            points,
+            limit: MAX_CONTACT_POINTS,
+            matrix_gb: 8.0 * (points as f64).powi(2) / 1e9,
+        });
+    }
+    Ok(())
+}
+
 /// Both members as FE models (factored when first needed) with their flank geometry.
 pub struct ContactModel<'a> {
     pub geometry: ContactGeometry<'a>,
@@ -586,6 +603,7 @@ impl<'a> ContactModel<'a> {
         for attempt in 0..5 {
             let (points, theta0) =
                 self.candidates(placement, (phi1, phi2), options.gaps, cutoff, position)?;
+            check_contact_points(position, points.len())?;
             let solution = self.solve_points(&points, options)?;
             let h_max = points.iter().map(|p| p.lever).fold(0.0, f64::max);
             let approach = (solution.theta - theta0) * h_max;
