@@ -1,22 +1,34 @@
 //! The native contact against CalculiX on the same deck (3 teeth, position 0 of 20, the
-//! faceted gaps, the deck's penalty law and ccx's C3D8I), both `#[ignore]`d (they run
-//! ccx):
-//! - `calculix_comparison_matches_the_committed_reference`: at 8x14x2 and 9x13x2 the
-//!   native k_m, ccx's k_m (from ccx's loaded rotation and the native first-contact
-//!   rotation $\theta_0$) and their difference against
-//!   `tests/reference/stiffness_calculix.json`; it fails when any drifts by more than
-//!   0.5 % (regenerate with `FACEGEAR_WRITE_REFERENCE=1 cargo test --release --test
-//!   stiffness_calculix_study -- --ignored calculix_comparison`).
-//! - `calculix_difference_study`: where the difference comes from, printed
-//!   (`--nocapture`) and checked: deck variants (NLGEOM off, the linear law's tension at
-//!   large clearance) move ccx's k_m by under 1 %; at 8x14x2 the native candidate points
-//!   per pinion face (1, 2, 4 per edge) move the native k_m by more than the difference.
-//! - `calculix_refinement_study` (by hand, 15 min; not in `.ci/run`): the refinement
-//!   family 8x14x2, 12x21x3, 16x28x4 against `tests/reference/stiffness_calculix_refinement.json`;
-//!   `refinement_reference_holds_its_native_values_and_findings` (every run, no ccx)
-//!   recomputes its native values and checks its findings: the difference falls from
-//!   -3.1 %/-4.3 % to -2.3 % at 16x28x4 and the Richardson limits of both (observed
-//!   orders 5.4 native, 1.8 ccx) differ by +1.8 %.
+//! faceted gaps, the deck's penalty law and ccx's C3D8I).
+//!
+//! **Where the difference came from.** With 2 x 2 Gauss points per pinion face (and
+//! ccx's k_m taken with their first-contact rotation) the native k_m read 3.1 % below
+//! ccx's at 8x14x2, 6.4 % at 9x13x2, 4.3 % at 12x21x3 and 2.3 % at 16x28x4: not
+//! monotone in the mesh. ccx's surface-to-surface contact integrates each slave face
+//! over its overlaps with the master faces, seven points per triangle of each overlap
+//! polygon ([`facegear::stiffness::face_intersections`]). With the same points
+//! ([`ContactSampling::FaceIntersections`]) the native loaded rotation is ccx's to
+//! 0.07 % at every density, and so is the first-contact rotation $\theta_0$ that k_m
+//! divides by ($k_m = T/(h^2(\theta - \theta_0))$; the Gauss points found first
+//! contact at 2.8 times ccx's rotation on the coarsest facets).
+//!
+//! - `calculix_comparison_matches_the_committed_reference` (`#[ignore]`, in `.ci/run`):
+//!   8x14x2 and 9x13x2, native and ccx within 2 % (the issue's bound; measured 0.03 %),
+//!   each value within 0.5 % of `tests/reference/stiffness_calculix.json`.
+//! - `calculix_density_study` (`#[ignore]`, by hand, 31 min of ccx): all the
+//!   densities of the JSON, which it writes with `FACEGEAR_WRITE_REFERENCE=1`
+//!   (`cargo test --release --test stiffness_calculix_study -- --ignored
+//!   calculix_density_study --nocapture`).
+//! - `committed_study_holds_its_native_values_and_findings` (every run, no ccx): the
+//!   native values of the three coarsest densities recomputed, and the JSON's findings:
+//!   native and ccx within 1 % at every density (k_m) and 0.5 % (loaded rotation),
+//!   the Richardson limits of both loaded rotations over the refinement family 8x14x2,
+//!   12x21x3, 16x28x4 within 1 %, and the Gauss sampling further from ccx at every
+//!   density.
+//! - `calculix_difference_study` (`#[ignore]`, in `.ci/run`): the other candidate
+//!   sources are small: ccx without NLGEOM, or with the linear law's tension lowered,
+//!   moves ccx's k_m by under 1 %; without NLGEOM (the native solve is linear) the two
+//!   agree to 0.05 % (measured 2e-5 at 8x14x2, 1e-4 at 9x13x2).
 
 mod common_stiffness;
 
@@ -24,11 +36,26 @@ use common_stiffness::{ccx_deck, ccx_like, contact_model_with, drive, members, m
 use facegear::io::ccx_dat::last_node_block;
 use facegear::io::inp::write_deck;
 use facegear::mesh::{Assembly, MeshDensity, MeshPosition};
+use facegear::stiffness::ContactSampling;
 use facegear::tca::{MeshPlacement, TcaOptions, run_tca};
 use serde_json::{Value, json};
 use std::process::Command;
 
 const REFERENCE: &str = "tests/reference/stiffness_calculix.json";
+
+/// The densities of the committed study, coarse to fine.
+const DENSITIES: [(usize, usize, usize); 6] = [
+    (8, 14, 2),
+    (9, 13, 2),
+    (12, 21, 3),
+    (16, 28, 3),
+    (16, 28, 4),
+    (21, 33, 3),
+];
+
+/// The refinement family (every direction refined by 1.5, then 4/3): indices into
+/// [`DENSITIES`].
+const FAMILY: [usize; 3] = [0, 2, 4];
 
 /// The 3-tooth model at a density, placed at position 0 of 20.
 struct Setup {
@@ -43,7 +70,7 @@ struct Setup {
 }
 
 impl Setup {
-    fn new(w: usize, h: usize, t: usize) -> Self {
+    fn new((w, h, t): (usize, usize, usize)) -> Self {
         let d = drive();
         let tca = run_tca(&d, &TcaOptions::default()).expect("tca");
         let o = mesh_options(
@@ -70,178 +97,163 @@ impl Setup {
         }
     }
 
-    /// The native solve with `ppe` x `ppe` points per pinion face.
-    fn native(&self, ppe: usize) -> facegear::stiffness::LoadedPosition {
-        let mut model = contact_model_with(&self.d, &self.o, &self.pinion, &self.face, ppe);
-        model
-            .solve_position(
-                &self.placement,
-                self.angles.0,
-                self.angles.1,
-                &ccx_like(&self.d),
-                0,
-            )
-            .expect("solve")
+    /// The native solves with each sampling: 2 x 2 Gauss points per pinion face, then
+    /// ccx's face intersections.
+    fn natives(&self) -> [facegear::stiffness::LoadedPosition; 2] {
+        let mut model = contact_model_with(&self.d, &self.o, &self.pinion, &self.face, 2);
+        [ContactSampling::Gauss, ContactSampling::FaceIntersections].map(|s| {
+            model.geometry.sampling = s;
+            model
+                .solve_position(
+                    &self.placement,
+                    self.angles.0,
+                    self.angles.1,
+                    &ccx_like(&self.d),
+                    0,
+                )
+                .expect("solve")
+        })
     }
 }
 
-fn ccx_theta(dir: &std::path::Path, text: &str, p_rot: usize, sign: f64) -> f64 {
-    std::fs::write(dir.join("gears.inp"), text).expect("deck");
-    let out = Command::new("ccx")
-        .arg("gears")
-        .current_dir(dir)
-        .env("OMP_NUM_THREADS", "2")
-        .output()
-        .expect("ccx");
-    let log = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        log.contains("Job finished"),
-        "{}",
-        &log[log.len().saturating_sub(2000)..]
-    );
-    let dat = std::fs::read_to_string(dir.join("gears.dat")).expect("dat");
-    let u = last_node_block(&dat, "displacements", "ROTNODES");
-    sign * u.iter().find(|(id, _)| *id == p_rot).expect("rot").1[2]
+/// One density of the study.
+#[derive(Debug, Clone, Copy)]
+struct Row {
+    native_km: f64,
+    native_theta: f64,
+    native_theta0: f64,
+    gauss_km: f64,
+    gauss_theta: f64,
+    ccx_km: f64,
+    ccx_theta: f64,
+    ccx_seconds: f64,
 }
 
-#[test]
-#[ignore = "runs CalculiX (ccx); a study: prints its numbers and checks its findings"]
-fn calculix_difference_study() {
-    let dens: Vec<(usize, usize, usize)> = std::env::var("STUDY_DENSITIES")
-        .ok()
-        .map(|s| {
-            s.split(',')
-                .map(|t| {
-                    let v: Vec<usize> = t.split('x').map(|x| x.parse().unwrap()).collect();
-                    (v[0], v[1], v[2])
-                })
-                .collect()
-        })
-        .unwrap_or(vec![(8, 14, 2), (9, 13, 2)]);
-    for (w, h, t) in dens {
-        let su = Setup::new(w, h, t);
-        let opts = ccx_like(&su.d);
-        let natives: Vec<_> = [1, 2, 4].map(|ppe| (ppe, su.native(ppe))).into();
-        let native = &natives[1].1;
-        let km = |theta: f64| opts.torque / (native.lever * native.lever * (theta - native.theta0));
-        for (ppe, n) in &natives {
-            eprintln!(
-                "{w}x{h}x{t} native ppe {ppe}: theta {:.6e} theta0 {:.6e} km {:.5e} N/mm, {} active of {}",
-                n.theta,
-                n.theta0,
-                n.mesh_stiffness(opts.torque),
-                n.solution.active(),
-                n.points.len()
-            );
-        }
+/// The native solves at a density, with ccx's rotation when `ccx` (else NaN).
+fn study_row(dens: (usize, usize, usize), ccx: bool) -> Row {
+    let su = Setup::new(dens);
+    let opts = ccx_like(&su.d);
+    let [gauss, native] = su.natives();
+    let (ccx_theta, ccx_seconds) = if ccx {
         let dir = tempfile::tempdir().expect("tmp");
-        let deck = ccx_deck(&su.d);
-        let a = Assembly::new(
+        let r = facegear::stiffness::calculix::run_calculix(
             &su.d,
             &su.tca,
+            &su.pinion,
+            &su.face,
             su.position,
-            su.pinion.clone(),
-            su.face.clone(),
+            &ccx_deck(&su.d),
+            dir.path(),
+            2,
         )
-        .expect("asm");
-        let (_, model) = write_deck(&dir.path().join("gears.inp"), &a, &deck).expect("deck");
-        let base = std::fs::read_to_string(dir.path().join("gears.inp")).expect("read");
-        let p_rot = model.nodes.len() + 2;
-        let sign = if a.side == facegear::geometry::curve::Side::MinusX {
-            1.0
-        } else {
-            -1.0
-        };
-        let variants: Vec<(&str, String)> = vec![
-            ("deck as written", base.clone()),
-            (
-                "no NLGEOM",
-                base.replace("*STEP, NLGEOM, INC=200", "*STEP, INC=200"),
-            ),
-            (
-                "tension 1e-6 MPa",
-                base.replace(", 0.1, 0.001", ", 1e-6, 0.001"),
-            ),
-        ];
-        let mut ks = Vec::new();
-        for (name, text) in variants {
-            let theta = ccx_theta(dir.path(), &text, p_rot, sign);
-            let k = km(theta);
-            eprintln!(
-                "{w}x{h}x{t} ccx {name}: theta {theta:.6e} km {k:.5e} N/mm, native/ccx - 1 = {:+.4}",
-                native.mesh_stiffness(opts.torque) / k - 1.0
-            );
-            ks.push(k);
-        }
-        // The findings: neither NLGEOM nor the law's tension explains the difference
-        // (each moves ccx's k_m by under 1 %) ...
-        for (k, name) in ks[1..].iter().zip(["no NLGEOM", "tension 1e-6 MPa"]) {
-            assert!(
-                (k / ks[0] - 1.0).abs() < 0.01,
-                "{w}x{h}x{t} {name}: {k} vs {}",
-                ks[0]
-            );
-        }
-        // ... the native contact sampling does: at 8x14x2 k_m falls as the candidate
-        // points per face edge rise (1, 2, 4), by more than the native-ccx difference.
-        if (w, h, t) == (8, 14, 2) {
-            let k: Vec<f64> = natives
-                .iter()
-                .map(|(_, n)| n.mesh_stiffness(opts.torque))
-                .collect();
-            let diff = (k[1] / ks[0] - 1.0).abs();
-            assert!(k[0] > k[1] && k[1] > k[2], "{k:?}");
-            assert!((k[0] - k[2]) / k[1] > diff, "spread {k:?} against {diff}");
-        }
+        .expect("ccx");
+        (r.theta, r.seconds)
+    } else {
+        (f64::NAN, f64::NAN)
+    };
+    // ccx's k_m with the first-contact rotation of the same points.
+    let h2 = native.lever * native.lever;
+    Row {
+        native_km: native.mesh_stiffness(opts.torque),
+        native_theta: native.theta,
+        native_theta0: native.theta0,
+        gauss_km: gauss.mesh_stiffness(opts.torque),
+        gauss_theta: gauss.theta,
+        ccx_km: opts.torque / (h2 * (ccx_theta - native.theta0)),
+        ccx_theta,
+        ccx_seconds,
     }
 }
 
-/// Native and ccx k_m (N/mm) and rotations (rad) at one density, position 0.
-fn native_and_ccx(w: usize, h: usize, t: usize) -> [f64; 4] {
-    let su = Setup::new(w, h, t);
-    let opts = ccx_like(&su.d);
-    let native = su.native(2);
-    let dir = tempfile::tempdir().expect("tmp");
-    let ccx = facegear::stiffness::calculix::run_calculix(
-        &su.d,
-        &su.tca,
-        &su.pinion,
-        &su.face,
-        su.position,
-        &ccx_deck(&su.d),
-        dir.path(),
-        2,
-    )
-    .expect("ccx");
-    let km_ccx = opts.torque / (native.lever * native.lever * (ccx.theta - native.theta0));
-    [
-        native.mesh_stiffness(opts.torque),
-        km_ccx,
-        native.theta,
-        ccx.theta,
-    ]
+fn name((w, h, t): (usize, usize, usize)) -> String {
+    format!("{w}x{h}x{t}")
+}
+
+fn print_row(dens: (usize, usize, usize), r: &Row) {
+    eprintln!(
+        "{}: native k_m {:.5e} N/mm (theta {:.6e}, theta0 {:.4e}), ccx {:.5e} (theta {:.6e}, {:.0} s): {:+.4}; \
+         Gauss 2x2 {:.5e} ({:+.4})",
+        name(dens),
+        r.native_km,
+        r.native_theta,
+        r.native_theta0,
+        r.ccx_km,
+        r.ccx_theta,
+        r.ccx_seconds,
+        r.native_km / r.ccx_km - 1.0,
+        r.gauss_km,
+        r.gauss_km / r.ccx_km - 1.0
+    );
+}
+
+fn reference() -> Value {
+    serde_json::from_str(&std::fs::read_to_string(REFERENCE).expect("reference")).expect("json")
+}
+
+fn column(v: &Value, key: &str) -> Vec<f64> {
+    v[key]
+        .as_array()
+        .expect(key)
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect()
+}
+
+/// Checks the recomputed `row` at density index `i` against the committed study (0.5 %).
+fn check_against_reference(i: usize, row: &Row, with_ccx: bool) {
+    let r = reference();
+    let mut keys = vec![
+        ("native_km_n_per_mm", row.native_km),
+        ("native_theta_rad", row.native_theta),
+        ("gauss_km_n_per_mm", row.gauss_km),
+    ];
+    if with_ccx {
+        keys.extend([
+            ("ccx_km_n_per_mm", row.ccx_km),
+            ("ccx_theta_rad", row.ccx_theta),
+        ]);
+    }
+    for (key, now) in keys {
+        let then = column(&r, key)[i];
+        assert!(
+            (now / then - 1.0).abs() < 5e-3,
+            "{key} at {}: {now} now, {then} committed",
+            name(DENSITIES[i])
+        );
+    }
 }
 
 #[test]
 #[ignore = "runs CalculiX (ccx)"]
 fn calculix_comparison_matches_the_committed_reference() {
-    let densities = [(8, 14, 2), (9, 13, 2)];
-    let runs: Vec<[f64; 4]> = densities
-        .iter()
-        .map(|&(w, h, t)| native_and_ccx(w, h, t))
-        .collect();
-    let col = |k: usize| runs.iter().map(|r| r[k]).collect::<Vec<f64>>();
-    let rel: Vec<f64> = runs.iter().map(|r| r[0] / r[1] - 1.0).collect();
-    for (r, (w, h, t)) in runs.iter().zip(densities) {
-        eprintln!(
-            "{w}x{h}x{t}: native k_m {:.5e}, ccx {:.5e} N/mm ({:+.4}), theta native {:.6e}              ccx {:.6e} rad",
-            r[0],
-            r[1],
-            r[0] / r[1] - 1.0,
-            r[2],
-            r[3]
+    for i in [0, 1] {
+        let row = study_row(DENSITIES[i], true);
+        print_row(DENSITIES[i], &row);
+        let diff = row.native_km / row.ccx_km - 1.0;
+        assert!(diff.abs() < 0.02, "{}: {diff:+.4}", name(DENSITIES[i]));
+        assert!(
+            (row.native_theta / row.ccx_theta - 1.0).abs() < 0.01,
+            "{}: theta {} vs {}",
+            name(DENSITIES[i]),
+            row.native_theta,
+            row.ccx_theta
         );
+        check_against_reference(i, &row, true);
     }
+}
+
+#[test]
+#[ignore = "runs CalculiX (ccx) at six densities, about 31 min; by hand"]
+fn calculix_density_study() {
+    let rows: Vec<Row> = DENSITIES
+        .iter()
+        .map(|&d| {
+            let r = study_row(d, true);
+            print_row(d, &r);
+            r
+        })
+        .collect();
+    let col = |f: fn(&Row) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
     if std::env::var_os("FACEGEAR_WRITE_REFERENCE").is_some() {
         let study = json!({
             "pair": "face-gear-seed",
@@ -250,13 +262,20 @@ fn calculix_comparison_matches_the_committed_reference() {
             "element": "C3D8I (ccx formulation)",
             "gaps": "faceted mesh (as the deck)",
             "penalty_slope": "10 E",
-            "gauss_points_per_edge": 2,
-            "densities": densities.iter().map(|(w, h, t)| format!("{w}x{h}x{t}")).collect::<Vec<_>>(),
-            "native_km_n_per_mm": col(0),
-            "ccx_km_n_per_mm": col(1),
-            "native_theta_rad": col(2),
-            "ccx_theta_rad": col(3),
-            "km_native_over_ccx_minus_1": rel,
+            "native_sampling": "face intersections, 7 points per triangle (as ccx)",
+            "gauss_sampling": "2 x 2 Gauss points per pinion face",
+            "ccx_km": "T / (h^2 (theta_ccx - theta0)), theta0 and h of the native solve",
+            "densities": DENSITIES.iter().map(|&d| name(d)).collect::<Vec<_>>(),
+            "refinement_family": FAMILY,
+            "native_km_n_per_mm": col(|r| r.native_km),
+            "native_theta_rad": col(|r| r.native_theta),
+            "native_theta0_rad": col(|r| r.native_theta0),
+            "gauss_km_n_per_mm": col(|r| r.gauss_km),
+            "gauss_theta_rad": col(|r| r.gauss_theta),
+            "ccx_km_n_per_mm": col(|r| r.ccx_km),
+            "ccx_theta_rad": col(|r| r.ccx_theta),
+            "ccx_seconds": col(|r| r.ccx_seconds),
+            "measured": "cargo test --release --test stiffness_calculix_study -- --ignored calculix_density_study --nocapture, ccx 2.20 with 2 threads",
         });
         std::fs::write(
             REFERENCE,
@@ -265,40 +284,8 @@ fn calculix_comparison_matches_the_committed_reference() {
         .expect("write reference");
         return;
     }
-    let reference: Value =
-        serde_json::from_str(&std::fs::read_to_string(REFERENCE).expect("reference"))
-            .expect("json");
-    for (k, key) in [
-        "native_km_n_per_mm",
-        "ccx_km_n_per_mm",
-        "native_theta_rad",
-        "ccx_theta_rad",
-    ]
-    .iter()
-    .enumerate()
-    {
-        let then = reference[key].as_array().expect("key");
-        for (i, r) in runs.iter().enumerate() {
-            let v = then[i].as_f64().expect("number");
-            assert!(
-                (r[k] - v).abs() < 5e-3 * v.abs(),
-                "{key} at {:?}: {} now, {v} committed",
-                densities[i],
-                r[k]
-            );
-        }
-    }
-    // The difference itself stays where it was measured (within 0.5 points).
-    let then = reference["km_native_over_ccx_minus_1"]
-        .as_array()
-        .expect("key");
-    for (i, r) in rel.iter().enumerate() {
-        let v = then[i].as_f64().expect("number");
-        assert!(
-            (r - v).abs() < 5e-3,
-            "difference at {:?}: {r} now, {v} committed",
-            densities[i]
-        );
+    for (i, row) in rows.iter().enumerate() {
+        check_against_reference(i, row, true);
     }
 }
 
@@ -345,90 +332,130 @@ fn richardson_recovers_a_known_limit() {
     assert!(richardson(h, [1.0, 2.0, 1.5]).is_none());
 }
 
-const REFINEMENT: &str = "tests/reference/stiffness_calculix_refinement.json";
-
-/// The refinement family of [`REFINEMENT`]: 8x14x2, 12x21x3, 16x28x4 (every direction
-/// refined by 1.5, then 4/3).
-const FAMILY: [(usize, usize, usize); 3] = [(8, 14, 2), (12, 21, 3), (16, 28, 4)];
-
-fn reference_list(v: &Value, key: &str) -> [f64; 3] {
-    let a = v[key].as_array().expect(key);
-    [0, 1, 2].map(|i| a[i].as_f64().expect("number"))
-}
-
-/// Native and ccx k_m at the three densities of [`FAMILY`], both extrapolated by
-/// [`richardson`]; with `FACEGEAR_WRITE_REFERENCE` the numbers are printed for
-/// [`REFINEMENT`], otherwise checked against it (0.5 %). Excluded from `.ci/run` (15 min
-/// of ccx); its native half is checked in every run by
-/// `refinement_reference_holds_its_native_values_and_findings`.
+/// The committed study, without ccx: the native values of the three coarsest densities
+/// recomputed within 0.5 %, and the findings of the JSON.
 #[test]
-#[ignore = "runs CalculiX (ccx) on three densities, the finest for minutes"]
-fn calculix_refinement_study() {
-    let reference: Value =
-        serde_json::from_str(&std::fs::read_to_string(REFINEMENT).expect("reference"))
-            .expect("json");
-    let (then_native, then_ccx) = (
-        reference_list(&reference, "native_km_n_per_mm"),
-        reference_list(&reference, "ccx_km_n_per_mm"),
-    );
-    for (i, &(w, h, t)) in FAMILY.iter().enumerate() {
-        let t0 = std::time::Instant::now();
-        let r = native_and_ccx(w, h, t);
-        eprintln!(
-            "{w}x{h}x{t}: native {:.6e} ccx {:.6e} N/mm ({:+.4}) in {:.0} s",
-            r[0],
-            r[1],
-            r[0] / r[1] - 1.0,
-            t0.elapsed().as_secs_f64()
-        );
-        if std::env::var_os("FACEGEAR_WRITE_REFERENCE").is_none() {
-            assert!(
-                (r[0] / then_native[i] - 1.0).abs() < 5e-3,
-                "native at {w}x{h}x{t}"
-            );
-            assert!(
-                (r[1] / then_ccx[i] - 1.0).abs() < 5e-3,
-                "ccx at {w}x{h}x{t}"
-            );
-        }
+fn committed_study_holds_its_native_values_and_findings() {
+    for (i, &d) in DENSITIES.iter().enumerate().take(3) {
+        check_against_reference(i, &study_row(d, false), false);
     }
-}
-
-/// The committed refinement study: the native k_m at the two coarser densities
-/// recomputed (no ccx) within 0.5 %, and its findings: the native and ccx sequences
-/// both fall monotonically, their difference is smallest at the finest density, and
-/// the Richardson limits of both lie within 2 % of each other (1.8 %: the 1 % the
-/// issue asks for is not reached; the native's observed order, 5.4 against ccx's 1.8,
-/// says its sequence is not yet asymptotic).
-#[test]
-fn refinement_reference_holds_its_native_values_and_findings() {
-    let reference: Value =
-        serde_json::from_str(&std::fs::read_to_string(REFINEMENT).expect("reference"))
-            .expect("json");
-    let native = reference_list(&reference, "native_km_n_per_mm");
-    let ccx = reference_list(&reference, "ccx_km_n_per_mm");
-    for (i, &(w, h, t)) in FAMILY.iter().take(2).enumerate() {
-        let su = Setup::new(w, h, t);
-        let km = su.native(2).mesh_stiffness(ccx_like(&su.d).torque);
+    let r = reference();
+    let (native, ccx, gauss) = (
+        column(&r, "native_km_n_per_mm"),
+        column(&r, "ccx_km_n_per_mm"),
+        column(&r, "gauss_km_n_per_mm"),
+    );
+    let (nt, ct) = (column(&r, "native_theta_rad"), column(&r, "ccx_theta_rad"));
+    for i in 0..DENSITIES.len() {
+        let d = native[i] / ccx[i] - 1.0;
+        assert!(d.abs() < 0.01, "{}: {d:+.4}", name(DENSITIES[i]));
         assert!(
-            (km / native[i] - 1.0).abs() < 5e-3,
-            "{w}x{h}x{t}: native {km} now, {} committed",
-            native[i]
+            (nt[i] / ct[i] - 1.0).abs() < 0.005,
+            "{}",
+            name(DENSITIES[i])
+        );
+        // The 2 x 2 Gauss points were the source: further from ccx at every density.
+        assert!(
+            (gauss[i] / ccx[i] - 1.0).abs() > d.abs(),
+            "{}: Gauss {} against {d:+.4}",
+            name(DENSITIES[i]),
+            gauss[i] / ccx[i] - 1.0
         );
     }
-    let diff: Vec<f64> = (0..3).map(|i| native[i] / ccx[i] - 1.0).collect();
-    assert!(native[0] > native[1] && native[1] > native[2]);
-    assert!(ccx[0] > ccx[1] && ccx[1] > ccx[2]);
-    assert!(
-        diff[2].abs() < diff[0].abs() && diff[2].abs() < diff[1].abs(),
-        "{diff:?}"
-    );
-    let h = FAMILY.map(|(w, _, _)| 1.0 / w as f64);
-    let (n0, pn) = richardson(h, native).expect("native converges");
-    let (c0, pc) = richardson(h, ccx).expect("ccx converges");
+    // Both loaded rotations converge over the refinement family, to limits within 1 %.
+    // (k_m does not extrapolate: the first-contact rotation theta0 it divides by is the
+    // least gap of the facets, which jumps with where the nodes fall, alike for both.)
+    let h = FAMILY.map(|i| 1.0 / DENSITIES[i].0 as f64);
+    let (n0, pn) = richardson(h, FAMILY.map(|i| nt[i])).expect("native converges");
+    let (c0, pc) = richardson(h, FAMILY.map(|i| ct[i])).expect("ccx converges");
     eprintln!(
-        "Richardson: native {n0:.5e} (order {pn:.2}), ccx {c0:.5e} (order {pc:.2}), {:+.4}",
+        "Richardson of theta: native {n0:.5e} (order {pn:.2}), ccx {c0:.5e} (order {pc:.2}), {:+.4}",
         n0 / c0 - 1.0
     );
-    assert!((n0 / c0 - 1.0).abs() < 0.02, "{n0} vs {c0}");
+    assert!((n0 / c0 - 1.0).abs() < 0.01, "{n0} vs {c0}");
+}
+
+fn ccx_theta(dir: &std::path::Path, text: &str, p_rot: usize, sign: f64) -> f64 {
+    std::fs::write(dir.join("gears.inp"), text).expect("deck");
+    let out = Command::new("ccx")
+        .arg("gears")
+        .current_dir(dir)
+        .env("OMP_NUM_THREADS", "2")
+        .output()
+        .expect("ccx");
+    let log = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        log.contains("Job finished"),
+        "{}",
+        &log[log.len().saturating_sub(2000)..]
+    );
+    let dat = std::fs::read_to_string(dir.join("gears.dat")).expect("dat");
+    let u = last_node_block(&dat, "displacements", "ROTNODES");
+    sign * u.iter().find(|(id, _)| *id == p_rot).expect("rot").1[2]
+}
+
+#[test]
+#[ignore = "runs CalculiX (ccx); a study: prints its numbers and checks its findings"]
+fn calculix_difference_study() {
+    for dens in [DENSITIES[0], DENSITIES[1]] {
+        let su = Setup::new(dens);
+        let opts = ccx_like(&su.d);
+        let [_, native] = su.natives();
+        let km = |theta: f64| opts.torque / (native.lever * native.lever * (theta - native.theta0));
+        let dir = tempfile::tempdir().expect("tmp");
+        let a = Assembly::new(
+            &su.d,
+            &su.tca,
+            su.position,
+            su.pinion.clone(),
+            su.face.clone(),
+        )
+        .expect("asm");
+        let (_, model) =
+            write_deck(&dir.path().join("gears.inp"), &a, &ccx_deck(&su.d)).expect("deck");
+        let base = std::fs::read_to_string(dir.path().join("gears.inp")).expect("read");
+        let p_rot = model.nodes.len() + 2;
+        let sign = if a.side == facegear::geometry::curve::Side::MinusX {
+            1.0
+        } else {
+            -1.0
+        };
+        let variants: Vec<(&str, String)> = vec![
+            ("deck as written", base.clone()),
+            (
+                "no NLGEOM",
+                base.replace("*STEP, NLGEOM, INC=200", "*STEP, INC=200"),
+            ),
+            (
+                "tension 1e-6 MPa",
+                base.replace(", 0.1, 0.001", ", 1e-6, 0.001"),
+            ),
+        ];
+        let ks: Vec<f64> = variants
+            .iter()
+            .map(|(label, text)| {
+                let k = km(ccx_theta(dir.path(), text, p_rot, sign));
+                eprintln!(
+                    "{} ccx {label}: k_m {k:.5e} N/mm, native/ccx - 1 = {:+.4}",
+                    name(dens),
+                    native.mesh_stiffness(opts.torque) / k - 1.0
+                );
+                k
+            })
+            .collect();
+        // Neither NLGEOM nor the law's tension moves ccx's k_m by 1 %.
+        for (k, (label, _)) in ks[1..].iter().zip(&variants[1..]) {
+            assert!(
+                (k / ks[0] - 1.0).abs() < 0.01,
+                "{} {label}: {k} vs {}",
+                name(dens),
+                ks[0]
+            );
+        }
+        // Without NLGEOM ccx solves the native (linear) problem: the same k_m to 0.05 %
+        // (measured 2e-5 and 1e-4); the 0.03 % left with the deck as written is ccx's
+        // geometric nonlinearity.
+        let linear = native.mesh_stiffness(opts.torque) / ks[1] - 1.0;
+        assert!(linear.abs() < 5e-4, "{}: {linear:+.5}", name(dens));
+    }
 }

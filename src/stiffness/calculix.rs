@@ -10,22 +10,30 @@
 //! ([`super::GapGeometry::Mesh`]) and [`super::LocalCompliance::Penalty`] with the same
 //! $K$.
 //!
-//! **Where the two differ** (3 teeth, position 0 of 20, `tests/stiffness_calculix_study.rs`,
-//! committed in `tests/reference/stiffness_calculix.json`): native k_m below ccx's by
-//! 3.1 % at 8x14x2 and 6.4 % at 9x13x2 (loaded rotations 4.706e-4 vs 4.593e-4 rad and
-//! 4.699e-4 vs 4.462e-4 rad). Not the source: ccx without `NLGEOM` moves its k_m by
-//! 0.04 %; the linear law's tension at large clearance (0.1 MPa, lowered to 1e-6 MPa)
-//! leaves ccx's rotation unchanged to seven digits. The source is the contact
-//! discretization: the native candidate points are Gauss points of the pinion faces
-//! against the faceted face-gear surface, ccx integrates over the slave/master face
-//! intersections. With 1, 2 and 4 native points per face edge, k_m is 5.358e5, 4.796e5
-//! and 4.211e5 N/mm at 8x14x2 (first-contact rotation $\theta_0$ 2.39e-4, 1.10e-4,
-//! 6.6e-5 rad) and 4.973e5, 4.695e5, 4.244e5 N/mm at 9x13x2 (loaded rotation 5.40e-4,
-//! 4.70e-4, 4.39e-4 rad): on these coarse facets the sampling of the gap moves k_m by
-//! 12 %, four times the ccx difference, through $\theta_0$ above all (k_m divides by
-//! $\theta - \theta_0$). The hub constraints (ccx's rigid bodies, the native clamp
-//! with the rigid rotation in the gaps) and the load (the torque on ccx's rotation
-//! node, the moment balance natively) are equivalent for rigid hubs.
+//! The native solve of the comparison also samples the contact as ccx does: seven
+//! points per triangle of each pinion face's overlap with the face-gear faces
+//! ([`super::face_intersections`], [`super::ContactSampling::FaceIntersections`]).
+//!
+//! **Where the two differed, and agree now** (3 teeth, position 0 of 20,
+//! `tests/stiffness_calculix_study.rs`, committed in
+//! `tests/reference/stiffness_calculix.json`). With 2 x 2 Gauss points per pinion face,
+//! and ccx's k_m taken with the Gauss points' first-contact rotation $\theta_0$, the
+//! native k_m read 3.1 % below ccx's at 8x14x2, 6.4 % at 9x13x2, 4.3 % at 12x21x3: not
+//! monotone in the mesh. Not the source: ccx without `NLGEOM` moves its k_m by 0.04 %;
+//! the linear law's tension at large clearance (0.1 MPa, lowered to 1e-6 MPa) leaves
+//! ccx's rotation unchanged to seven digits; the elements are the same to 1e-5
+//! (`tests/fe_member.rs`). The source was the sampling of the faceted gaps. On facets a
+//! few times the size of the contact patch, the four Gauss points of a face find first
+//! contact at 2.8 times the rotation ccx's points do (1.10e-4 against 3.96e-5 rad at
+//! 8x14x2), k_m divides by $\theta - \theta_0$, and the loaded rotation itself differs
+//! by 2 to 5 %. With ccx's points the loaded rotations agree to 0.03 % at 8x14x2 and
+//! 0.02 % at 9x13x2, and to 0.07 % or better at every density up to 21x33x3; k_m
+//! likewise. Without `NLGEOM` in the deck (the native solve is linear) the k_m agree
+//! to 2e-5 at 8x14x2 and 1e-4 at 9x13x2. Measured with each solver's own first contact, the Gauss sampling is 16 %
+//! above ccx at 8x14x2 and 0.6 % at 16x28x3: it converges with the mesh, and the curve
+//! itself uses the exact flank gaps. The hub constraints (ccx's rigid bodies, the
+//! native clamp with the rigid rotation in the gaps) and the load (the torque on ccx's
+//! rotation node, the moment balance natively) are equivalent for rigid hubs.
 
 use std::path::Path;
 use std::process::{Command, Stdio};
