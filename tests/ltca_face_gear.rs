@@ -362,7 +362,10 @@ fn wear_life_runs_to_the_last_cycle_with_the_seed_pattern() {
     let grid = &last.map.pinion;
     let i = grid.u.len() / 2;
     let profile: Vec<f64> = grid.depth.iter().map(|row| row[i]).collect();
-    let worn: Vec<usize> = (0..profile.len()).filter(|&j| profile[j] > 0.0).collect();
+    // Worn: above a thousandth of the profile's largest wear (the lattice's edge cells
+    // leave round-off-sized wear on the flank's last nodes).
+    let floor = 1e-3 * profile.iter().copied().fold(0.0, f64::max);
+    let worn: Vec<usize> = (0..profile.len()).filter(|&j| profile[j] > floor).collect();
     let (first, end) = (worn[0], *worn.last().unwrap());
     let (jmin, hmin) = (first..=end)
         .map(|j| (j, profile[j]))

@@ -157,14 +157,21 @@ pub fn wear_per_pass(
 
 /// Bilinear interpolation over a structured lattice `columns[s][c]` of scattered
 /// places in the parameter plane, at the nodes `(u[i], t[j])`: rows `[j][i]`, zero
-/// where no lattice cell holds the node.
+/// where no lattice cell holds the node. Where cells overlap (bands held at a flank's
+/// end by the clamp of [`super::grid`] put several phases on one place) a node takes
+/// the largest of their values: independent of the cells' order and continuous in the
+/// rates. (It took the last cell's value, skipping cells of all-zero rates, so a
+/// node's wear jumped between a cell's value and zero when a neighbouring pair's
+/// contact force crossed zero: a 1e-12 change of the torque moved 22 of the 1,681
+/// pinion nodes by up to 1.7 um after one stage, and the 1.5e8-cycle wear by 5 to
+/// 13 %.)
 fn interpolate_lattice(
     columns: &[&Vec<Sample>],
     pick: impl Fn(&Sample) -> Option<(Vector2<f64>, f64)>,
     u: &[f64],
     t: &[f64],
 ) -> Vec<Vec<f64>> {
-    let mut out = vec![vec![0.0; u.len()]; t.len()];
+    let mut out = vec![vec![0.0f64; u.len()]; t.len()];
     for s in 1..columns.len() {
         let (a, b) = (columns[s - 1], columns[s]);
         for c in 1..a.len().min(b.len()) {
@@ -172,9 +179,6 @@ fn interpolate_lattice(
             let Some(q) = corners.iter().copied().collect::<Option<Vec<_>>>() else {
                 continue;
             };
-            if q.iter().all(|x| x.1 == 0.0) {
-                continue;
-            }
             let x = [q[0].0, q[1].0, q[2].0, q[3].0];
             let (lo, hi) = x.iter().fold(
                 (
@@ -192,7 +196,8 @@ fn interpolate_lattice(
                         continue;
                     }
                     if let Some(w) = inside_weights(&x, &Vector2::new(ui, tj)) {
-                        out[j][i] = w[0] * q[0].1 + w[1] * q[1].1 + w[2] * q[2].1 + w[3] * q[3].1;
+                        let v = w[0] * q[0].1 + w[1] * q[1].1 + w[2] * q[2].1 + w[3] * q[3].1;
+                        out[j][i] = out[j][i].max(v);
                     }
                 }
             }

@@ -25,9 +25,20 @@ pub fn point_and_tangents(
     (Point3::from(pt), dx, de)
 }
 
+/// Residual of [`inverse_bilinear`], relative to the quadrilateral's longer diagonal,
+/// below which Newton stops: well above the round-off of coordinates hundreds of
+/// times the quadrilateral's size (flank parameters in mm on a 240 mm face gear), and
+/// small enough that the weights are exact to about 1e-10.
+pub const INVERSE_BILINEAR_RESIDUAL: f64 = 1e-12;
+
 /// $(\xi, \eta)$ with $\sum_a N_a(\xi,\eta)\,c_a = x$ on a plane quadrilateral: Newton
-/// from the centre; `None` when it leaves $|\xi|, |\eta| \le 3$ or does not settle.
+/// from the centre until the residual is below [`INVERSE_BILINEAR_RESIDUAL`] times the
+/// longer diagonal; `None` when it leaves $|\xi|, |\eta| \le 3$ or does not settle.
+/// (A bound on the Newton step, 1e-13, could not be met on thin cells far from the
+/// origin, whose round-off alone moves $(\xi, \eta)$ by more: Newton then gave up on
+/// points well inside, at random.)
 pub fn inverse_bilinear(c: &[Vector2<f64>; 4], x: &Vector2<f64>) -> Option<Vector2<f64>> {
+    let size = (c[2] - c[0]).norm().max((c[3] - c[1]).norm());
     let mut s = Vector2::zeros();
     for _ in 0..30 {
         let (mut p, mut dx, mut de) = (Vector2::zeros(), Vector2::zeros(), Vector2::zeros());
@@ -36,13 +47,12 @@ pub fn inverse_bilinear(c: &[Vector2<f64>; 4], x: &Vector2<f64>) -> Option<Vecto
             dx += c[k] * (a * (1.0 + b * s.y) / 4.0);
             de += c[k] * (b * (1.0 + a * s.x) / 4.0);
         }
-        let step = Matrix2::from_columns(&[dx, de]).try_inverse()? * (p - x);
-        s -= step;
+        if (p - x).norm() <= INVERSE_BILINEAR_RESIDUAL * size {
+            return Some(s);
+        }
+        s -= Matrix2::from_columns(&[dx, de]).try_inverse()? * (p - x);
         if s.amax() > 3.0 {
             return None;
-        }
-        if step.norm() < 1e-13 {
-            return Some(s);
         }
     }
     None
@@ -51,6 +61,28 @@ pub fn inverse_bilinear(c: &[Vector2<f64>; 4], x: &Vector2<f64>) -> Option<Vecto
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A wear-lattice cell (pinion face-width position in mm, roll angle in rad) where
+    /// the old step bound made Newton give up at random: the point is inside, at
+    /// about (-0.05, -0.11).
+    #[test]
+    fn a_thin_cell_far_from_the_origin_is_inverted() {
+        let c = [
+            Vector2::new(229.48387096774195, 0.23790605249731736),
+            Vector2::new(231.09677419354838, 0.25953826485685993),
+            Vector2::new(231.09677419354838, 0.2763950446090913),
+            Vector2::new(229.48387096774195, 0.25618914475811133),
+        ];
+        let x = Vector2::new(230.25, 0.2560108669992771);
+        let s = inverse_bilinear(&c, &x).expect("inside");
+        assert!(
+            (s.x + 0.05).abs() < 1e-6 && (s.y + 0.1106).abs() < 1e-3,
+            "{s}"
+        );
+        let x3 = c.map(|v| Point3::new(v.x, v.y, 0.0));
+        let back = point_and_tangents(&x3, &s).0;
+        assert!((Vector2::new(back.x, back.y) - x).norm() < 1e-11);
+    }
 
     #[test]
     fn inverse_recovers_reference_coordinates_of_a_skewed_quad() {
