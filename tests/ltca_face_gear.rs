@@ -328,6 +328,11 @@ fn bad_options_name_the_option() {
     }
 }
 
+/// The loaded wear life of `wear` with the default LTCA settings.
+fn default_life(drive: &FaceGearDrive, wear: &WearOptions) -> facegear::ltca::LoadedLife {
+    run_loaded_wear(drive, wear, &LoadedLifeSettings::default(), &mut |_, _| {}).unwrap()
+}
+
 /// The whole wear life on the loaded contact runs every stage to 15e7 cycles with no
 /// stop, and the seed's qualitative law holds: the pinion wears more than the face
 /// gear, and along the mid face width the wear is largest toward the root and the tip
@@ -336,13 +341,7 @@ fn bad_options_name_the_option() {
 fn wear_life_runs_to_the_last_cycle_with_the_seed_pattern() {
     let drive = drive();
     let wear = WearOptions::default();
-    let life = run_loaded_wear(
-        &drive,
-        &wear,
-        &LoadedLifeSettings::default(),
-        &mut |_, _| {},
-    )
-    .unwrap();
+    let life = default_life(&drive, &wear);
     let r = &life.result;
     assert!(r.update_stopped.is_none());
     assert!(r.stages >= 5, "{} stages", r.stages);
@@ -538,5 +537,37 @@ fn designs_and_loads_balance_the_torque_and_match_hertz() {
             );
             assert!((pos.max_pressure - p0).abs() < 0.05 * p0);
         }
+    }
+}
+
+/// The loaded wear life is well conditioned: a torque 1e-12 apart gives the same wear
+/// map after the first stage to 1e-9 of its largest depth. (It did not while the wear
+/// lattice's inverse bilinear interpolation gave up on points at random: 22 of the
+/// 1,681 pinion nodes took no wear under one of the two torques, up to 1.7 um apart.)
+#[test]
+fn the_first_wear_stage_does_not_amplify_a_tiny_torque_change() {
+    let drive = drive();
+    let torque = drive.pair.pinion_torque();
+    let map_at = |t: f64| {
+        let mut wear = WearOptions {
+            cycles: vec![1.2e7],
+            ..Default::default()
+        };
+        wear.tca.torque = Some(t);
+        let life = default_life(&drive, &wear);
+        assert_eq!(life.result.stages, 1);
+        life.result.snapshots[0].map.clone()
+    };
+    let (a, b) = (map_at(torque), map_at(torque * (1.0 + 1e-12)));
+    for (ga, gb) in [(&a.pinion, &b.pinion), (&a.face_gear, &b.face_gear)] {
+        let top = ga.max_depth();
+        let worst = ga
+            .depth
+            .iter()
+            .flatten()
+            .zip(gb.depth.iter().flatten())
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(top > 0.0 && worst < 1e-9 * top, "{worst} of {top}");
     }
 }
