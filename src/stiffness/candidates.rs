@@ -548,9 +548,10 @@ impl<'a> ContactGeometry<'a> {
         })
     }
 
-    /// The face-gear flank faces near pinion face `face` placed at $(\phi_1, \phi_2)$
-    /// (S2): those with a node in the grid cells around the face, within one face edge
-    /// of it along their normal, as corners and unit normals out of the face gear.
+    /// The face-gear flank faces near the placed pinion face with corners `slave` (S2):
+    /// those with a node in the grid cells around it and their centre within one face
+    /// edge of its centre along their normal, as corners and unit normals out of the
+    /// face gear.
     fn faces_near(&self, slave: &[Point3<f64>; 4]) -> Vec<([Point3<f64>; 4], Vector3<f64>)> {
         let lo = slave.iter().fold([i64::MAX; 3], |m, p| {
             let c = cell_of(p, self.cell);
