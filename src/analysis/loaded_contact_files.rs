@@ -3,14 +3,20 @@
 //! `loaded_te_peak_to_peak_arcsec`, `max_pressure_mpa`, `contact_area_mm2`,
 //! `km_mean_n_per_m`, `km_min_n_per_m`, `km_max_n_per_m`, `km_amplitude_rel`,
 //! `load_share_observed_pair` (its share of the normal load at each position),
-//! `setup_seconds`, `factor_seconds`, `solve_seconds`, and the same with `worn_` for the
-//! worn flanks), `ltca.csv` (one row per position and state), `ltca_points.csv` (every
-//! loaded grid point: position, pair, place in Sf, pressure) and `ltca_pressure_new.png`
+//! `setup_seconds`, `factor_seconds`, `solve_seconds`; the edge contact
+//! ([`crate::ltca::edge`]): `interior_max_pressure_mpa` (the largest pressure away from
+//! the flank edges, the converged figure), `edge_positions` (positions whose contact
+//! reaches an edge), `max_edge_force_fraction` (the largest share of a position's force
+//! within a cell of an edge) and `edges_reached`; and the same with `worn_` for the
+//! worn flanks), `ltca.csv` (one row per position and state), `ltca_pairs.csv` (one row
+//! per position, state and tooth pair: force, peak pressure with and without the edges,
+//! the edges reached and the force beside them), `ltca_points.csv` (every
+//! loaded grid point: position, pair, place in Sf, pressure, edges) and `ltca_pressure_new.png`
 //! / `ltca_pressure_worn.png` (the observed pair's pressure over its flank at positions
 //! 0, K/4, K/2 and 3K/4).
 
 use super::{AnalysisError, FaceGearLoadedContact};
-use crate::io::csv_table::CsvTable;
+use crate::io::csv_table::{CsvCell, CsvTable};
 use crate::io::heatmap::plot_cell_map_png;
 use crate::io::summary::Summary;
 use crate::ltca::LoadedCycle;
@@ -21,7 +27,7 @@ const ARCSEC_PER_RAD: f64 = 180.0 / PI * 3600.0;
 
 impl FaceGearLoadedContact {
     /// The summary keys and the two tables (`ltca.csv`, `ltca_points.csv`).
-    fn summary_and_tables(&self) -> Result<(Summary, CsvTable, CsvTable), AnalysisError> {
+    fn summary_and_tables(&self) -> Result<(Summary, [CsvTable; 3]), AnalysisError> {
         let lc = self;
         let (new, worn, observed) = (&lc.new, &lc.worn, lc.observed_tooth);
         let options = lc.options.ltca;
@@ -43,9 +49,22 @@ impl FaceGearLoadedContact {
             "loaded_te_arcsec",
             "km_n_per_m",
             "max_pressure_mpa",
+            "interior_max_pressure_mpa",
+            "edge_force_n",
+            "edges",
             "contact_area_mm2",
             "normal_force_n",
             "observed_pair_share",
+        ]);
+        let mut pairs = CsvTable::new([
+            "state",
+            "position",
+            "pinion_tooth",
+            "force_n",
+            "max_pressure_mpa",
+            "interior_max_pressure_mpa",
+            "edge_force_n",
+            "edges",
         ]);
         let mut points = CsvTable::new([
             "state",
@@ -58,6 +77,7 @@ impl FaceGearLoadedContact {
             "z_mm",
             "pressure_mpa",
             "force_n",
+            "edges",
         ]);
         for (prefix, cycle) in std::iter::once(("", new)).chain(worn.iter().map(|c| ("worn_", c))) {
             cycle_keys(&mut summary, prefix, cycle, observed)?;
@@ -73,10 +93,25 @@ impl FaceGearLoadedContact {
                     (te[k] * ARCSEC_PER_RAD).into(),
                     (km[k] * 1e3).into(),
                     p.max_pressure.into(),
+                    p.interior_max_pressure.into(),
+                    p.edge_force.into(),
+                    CsvCell::Text(p.edges.names()),
                     p.contact_area.into(),
                     p.total_force.into(),
                     share(p, observed).into(),
                 ]);
+                for s in &p.pairs {
+                    pairs.push_row(vec![
+                        state.into(),
+                        (k as f64).into(),
+                        f64::from(s.pinion_tooth).into(),
+                        s.force.into(),
+                        s.max_pressure.into(),
+                        s.interior_max_pressure.into(),
+                        s.edge_force.into(),
+                        CsvCell::Text(s.edges.names()),
+                    ]);
+                }
                 for q in p.points.iter().filter(|q| q.force > 0.0) {
                     points.push_row(vec![
                         state.into(),
@@ -89,6 +124,7 @@ impl FaceGearLoadedContact {
                         q.point.z.into(),
                         q.pressure.into(),
                         q.force.into(),
+                        CsvCell::Text(q.edges.names()),
                     ]);
                 }
             }
@@ -97,7 +133,7 @@ impl FaceGearLoadedContact {
             "solve_seconds",
             new.solve_seconds + worn.as_ref().map_or(0.0, |c| c.solve_seconds),
         )?;
-        Ok((summary, table, points))
+        Ok((summary, [table, pairs, points]))
     }
 
     /// The summary keys (see the module doc).
@@ -107,9 +143,10 @@ impl FaceGearLoadedContact {
 
     /// Writes every file into `out` (which must exist).
     pub fn write(&self, out: &Path) -> Result<(), AnalysisError> {
-        let (summary, table, points) = self.summary_and_tables()?;
+        let (summary, [table, pairs, points]) = self.summary_and_tables()?;
         let (new, worn, observed) = (&self.new, &self.worn, self.observed_tooth);
         table.write(&out.join("ltca.csv"))?;
+        pairs.write(&out.join("ltca_pairs.csv"))?;
         points.write(&out.join("ltca_points.csv"))?;
         pressure_map(
             &out.join("ltca_pressure_new.png"),
@@ -153,6 +190,22 @@ fn cycle_keys(
         c.loaded_te_peak_to_peak() * ARCSEC_PER_RAD,
     )?;
     s.set_f64(format!("{prefix}max_pressure_mpa"), c.max_pressure())?;
+    s.set_f64(
+        format!("{prefix}interior_max_pressure_mpa"),
+        c.max_interior_pressure(),
+    )?;
+    s.set_u64(format!("{prefix}edge_positions"), c.edge_positions() as u64);
+    s.set_f64(
+        format!("{prefix}max_edge_force_fraction"),
+        c.max_edge_force_fraction(),
+    )?;
+    s.set_str(
+        format!("{prefix}edges_reached"),
+        c.positions
+            .iter()
+            .fold(crate::ltca::EdgeSet::default(), |e, p| e.union(p.edges))
+            .names(),
+    );
     s.set_f64(format!("{prefix}contact_area_mm2"), c.max_contact_area())?;
     s.set_f64(format!("{prefix}km_mean_n_per_m"), km.mean * 1e3)?;
     s.set_f64(format!("{prefix}km_min_n_per_m"), km.min * 1e3)?;

@@ -20,6 +20,7 @@
 //! reuses) and before [`crate::excitation`].
 
 pub mod compliance;
+pub mod edge;
 mod error;
 pub mod grid;
 pub mod life;
@@ -29,6 +30,7 @@ pub mod path;
 pub mod result;
 pub mod wear_life;
 
+pub use edge::{EdgeSet, FlankEdge};
 pub use error::LtcaError;
 pub use life::{LoadedLife, LoadedLifeSettings, run_loaded_wear};
 pub use model::LtcaModel;

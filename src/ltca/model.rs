@@ -12,6 +12,7 @@ use super::LtcaError;
 use super::compliance::{
     MemberCoupling, MemberInput, PositionCompliance, assemble, member_coupling,
 };
+use super::edge::{EdgeLattice, EdgeSet};
 use super::grid::{GridPoint, GridSetup, GridSpacing, PinionFaceIndex, PositionGrid};
 use super::options::{BodyModel, LocalModel, LtcaOptions, PairSelection};
 use super::path::PathTable;
@@ -228,6 +229,13 @@ impl<'a> LtcaModel<'a> {
                 continue;
             }
             self.check_band(grid, &subset, &sol.forces, k)?;
+            let lattice = EdgeLattice::new(
+                grid,
+                |i| gaps[i].is_some(),
+                self.spacing.columns,
+                self.spacing.half_rows,
+                self.tip_is_up(),
+            );
             let points = subset
                 .iter()
                 .zip(&sol.forces)
@@ -247,6 +255,11 @@ impl<'a> LtcaModel<'a> {
                         sliding_speed: pg.sliding_speed,
                         face_gear_params: pg.face_gear_params,
                         point: pg.point,
+                        edges: if force > 0.0 {
+                            lattice.edges_of(p)
+                        } else {
+                            EdgeSet::default()
+                        },
                     }
                 })
                 .collect();
@@ -268,6 +281,15 @@ impl<'a> LtcaModel<'a> {
             return Ok(out);
         }
         unreachable!("the loop returns on its last attempt")
+    }
+
+    /// Whether the pinion's radius grows with the roll angle (the rows toward its tip).
+    fn tip_is_up(&self) -> bool {
+        let base = &self.geometry.pinion_surfaces.base;
+        let ((_, _), (t_lo, t_hi)) = base.parameter_range();
+        let u = self.spacing.u_first;
+        let radius = |t: f64| base.subs(u, t).map_or(f64::NAN, |p| p.x.hypot(p.y));
+        (radius(t_hi) > radius(t_lo)) == (t_hi > t_lo)
     }
 
     fn check_band(
@@ -577,6 +599,9 @@ fn summarize(
             force: 0.0,
             contact_area: 0.0,
             max_pressure: 0.0,
+            interior_max_pressure: 0.0,
+            edges: EdgeSet::default(),
+            edge_force: 0.0,
         })
         .collect();
     for p in &points {
@@ -585,6 +610,12 @@ fn summarize(
         if p.force > 0.0 {
             s.contact_area += grid.points[p.index].area;
             s.max_pressure = s.max_pressure.max(p.pressure);
+            if p.edges.is_empty() {
+                s.interior_max_pressure = s.interior_max_pressure.max(p.pressure);
+            } else {
+                s.edges = s.edges.union(p.edges);
+                s.edge_force += p.force;
+            }
         }
     }
     let total_force: f64 = pairs.iter().map(|p| p.force).sum();
@@ -596,6 +627,14 @@ fn summarize(
         total_force,
         lever: torque / total_force,
         max_pressure: pairs.iter().map(|p| p.max_pressure).fold(0.0, f64::max),
+        interior_max_pressure: pairs
+            .iter()
+            .map(|p| p.interior_max_pressure)
+            .fold(0.0, f64::max),
+        edges: pairs
+            .iter()
+            .fold(EdgeSet::default(), |e, p| e.union(p.edges)),
+        edge_force: pairs.iter().map(|p| p.edge_force).sum(),
         contact_area: pairs.iter().map(|p| p.contact_area).sum(),
         pairs,
         points,

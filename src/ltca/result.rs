@@ -3,6 +3,8 @@
 
 use nalgebra::{Point3, Vector2};
 
+use super::edge::EdgeSet;
+
 /// A grid point that was a candidate at a position, with its load.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LoadedPoint {
@@ -23,6 +25,8 @@ pub struct LoadedPoint {
     pub face_gear_params: Vector2<f64>,
     /// The pinion point in Sf.
     pub point: Point3<f64>,
+    /// The flank edges beside the point (empty inside the flanks; [`super::edge`]).
+    pub edges: EdgeSet,
 }
 
 /// The load carried by one tooth pair.
@@ -35,6 +39,13 @@ pub struct PairShare {
     pub force: f64,
     pub contact_area: f64,
     pub max_pressure: f64,
+    /// The largest pressure of the loaded points away from the flank edges (MPa): the
+    /// converged figure where `max_pressure` sits at an edge ([`super::edge`]).
+    pub interior_max_pressure: f64,
+    /// The flank edges the loaded contact reaches and the force of the loaded points
+    /// beside them (N, within a cell of an edge).
+    pub edges: EdgeSet,
+    pub edge_force: f64,
 }
 
 /// The loaded contact at one position.
@@ -49,6 +60,11 @@ pub struct LoadedPosition {
     pub total_force: f64,
     pub lever: f64,
     pub max_pressure: f64,
+    /// The largest pressure away from the flank edges (MPa), the edges reached by any
+    /// pair and the force beside them (N).
+    pub interior_max_pressure: f64,
+    pub edges: EdgeSet,
+    pub edge_force: f64,
     /// Loaded area (mm^2).
     pub contact_area: f64,
     pub pairs: Vec<PairShare>,
@@ -118,6 +134,31 @@ impl LoadedCycle {
             .iter()
             .map(|p| p.max_pressure)
             .fold(0.0, f64::max)
+    }
+
+    /// Largest pressure away from the flank edges over the cycle (MPa).
+    pub fn max_interior_pressure(&self) -> f64 {
+        self.positions
+            .iter()
+            .map(|p| p.interior_max_pressure)
+            .fold(0.0, f64::max)
+    }
+
+    /// The largest share of a position's normal force carried within a cell of a
+    /// flank edge, over the cycle.
+    pub fn max_edge_force_fraction(&self) -> f64 {
+        self.positions
+            .iter()
+            .map(|p| p.edge_force / p.total_force)
+            .fold(0.0, f64::max)
+    }
+
+    /// The positions whose loaded contact reaches a flank edge.
+    pub fn edge_positions(&self) -> usize {
+        self.positions
+            .iter()
+            .filter(|p| !p.edges.is_empty())
+            .count()
     }
 
     pub fn max_contact_area(&self) -> f64 {
