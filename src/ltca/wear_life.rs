@@ -77,8 +77,11 @@ impl WearContact for LoadedWear<'_, '_> {
         stage: usize,
         cycles: f64,
     ) -> Result<Option<ContactReport>, WearError> {
+        let model = self.model;
         let cycle = self.solve(map, stage, cycles)?;
-        Ok(Some(contact_report(cycle)))
+        let mut report = contact_report(cycle);
+        report.deviation_in_contact = deviation_in_contact(model, cycle, map);
+        Ok(Some(report))
     }
 }
 
@@ -92,7 +95,48 @@ pub fn contact_report(cycle: &LoadedCycle) -> ContactReport {
         max_contact_area: cycle.max_contact_area(),
         mean_mesh_stiffness: km.mean,
         loaded_rotation: cycle.positions.iter().map(|p| p.theta).collect(),
+        mesh_stiffness: cycle.mesh_stiffness(),
+        max_interior_pressure: cycle.max_interior_pressure(),
+        max_edge_force_fraction: cycle.max_edge_force_fraction(),
+        deviation_in_contact: vec![0.0; cycle.positions.len()],
     }
+}
+
+/// Seed 002's wear deviation at each position of `cycle` (mm): for each pair $l$ in
+/// contact, $E_l$ the force-weighted mean over its loaded points of the wear depth of
+/// both flanks of `map` there (pinion at the point's $(u, t)$, face gear at the opposing
+/// point's $(u_s, \theta_s)$), and $e = \frac{1}{n_l}\sum_l E_l$ over the $n_l$ pairs
+/// in contact.
+pub fn deviation_in_contact(model: &LtcaModel<'_>, cycle: &LoadedCycle, map: &WearMap) -> Vec<f64> {
+    cycle
+        .positions
+        .iter()
+        .enumerate()
+        .map(|(k, pos)| {
+            let grid = model.grid(k);
+            let mut per_pair = vec![(0.0f64, 0.0f64); pos.pairs.len()];
+            for p in pos.points.iter().filter(|p| p.force > 0.0) {
+                let g = &grid.points[p.index];
+                let h = map.pinion.eval(g.u, g.t).v
+                    + map
+                        .face_gear
+                        .eval(p.face_gear_params.x, p.face_gear_params.y)
+                        .v;
+                per_pair[p.band].0 += p.force * h;
+                per_pair[p.band].1 += p.force;
+            }
+            let in_contact: Vec<f64> = per_pair
+                .iter()
+                .filter(|(_, f)| *f > 0.0)
+                .map(|(hf, f)| hf / f)
+                .collect();
+            if in_contact.is_empty() {
+                0.0
+            } else {
+                in_contact.iter().sum::<f64>() / in_contact.len() as f64
+            }
+        })
+        .collect()
 }
 
 /// One lattice sample: its place on each flank and the wear per pass there.

@@ -149,6 +149,17 @@ pub struct ContactReport {
     pub mesh_stiffness_amplitude: f64,
     /// Loaded pinion rotation at each position of the cycle (rad).
     pub loaded_rotation: Vec<f64>,
+    /// Mesh stiffness at each position of the cycle (N/mm; position $k$ of $K$ at
+    /// $t_k = kT_m/K$).
+    pub mesh_stiffness: Vec<f64>,
+    /// Largest pressure away from the flank edges (MPa), and the largest share of a
+    /// position's normal force within a cell of a flank edge.
+    pub max_interior_pressure: f64,
+    pub max_edge_force_fraction: f64,
+    /// Seed 002's wear deviation at each position (mm): the wear depth of both flanks
+    /// at the contact of each pair in contact, averaged over those pairs (zero on new
+    /// flanks).
+    pub deviation_in_contact: Vec<f64>,
 }
 
 /// The point-contact TCA with the Hertz ellipses of the band form
