@@ -730,6 +730,28 @@ fn dynamics_table_is_optional_and_checked() {
         }
         other => panic!("expected Invalid on dynamics.mesh_stiffness, got {other:?}"),
     }
+    // Two lists of different lengths (issue 30): the second is named, with both counts.
+    let text = format!(
+        "{DEFAULT_PAIR_TOML}\n[dynamics.mesh_stiffness]\nk0_n_per_mm = 1000.0\ncos_n_per_mm = [80.0, 30.0]\nsin_n_per_mm = [10.0, 5.0, 1.0]\n"
+    );
+    match GearPair::from_toml_str(&text, ORIGIN) {
+        Err(
+            e @ PairError::Invalid {
+                field: "dynamics.mesh_stiffness.sin_n_per_mm",
+                ..
+            },
+        ) => {
+            let m = e.to_string();
+            assert!(m.contains("3 harmonics") && m.contains("(2)"), "{m}");
+        }
+        other => panic!("expected Invalid on dynamics.mesh_stiffness.sin_n_per_mm, got {other:?}"),
+    }
+    // One list omitted: a series of the other kind alone, accepted.
+    let text = format!(
+        "{DEFAULT_PAIR_TOML}\n[dynamics.mesh_stiffness]\nk0_n_per_mm = 1000.0\ncos_n_per_mm = [80.0, 30.0]\n"
+    );
+    let pair = GearPair::from_toml_str(&text, ORIGIN).unwrap();
+    assert_eq!(pair.dynamics.mesh_stiffness.unwrap().cos_n_per_mm.len(), 2);
 }
 
 // ---------------------------------------------------------------- cylindrical pair file:

@@ -10,12 +10,15 @@
 //! amplitude spectra), and PNGs of the acceleration signals, spectra, envelope
 //! spectra and cepstra, new against worn.
 
-use super::{AnalysisError, WearLifeOptions, wear_life};
-use crate::dynamics::build::{
-    face_gear_dynamics, frequencies, loaded_wear_excitation, wear_excitation,
+use super::dynamics_stiffness::{
+    MeshStiffnessSource, StateStiffness, WearExcitationForm, ltca_reports, ltca_torque_samples,
+    penalty_fe_samples, wear_excitation_of,
 };
+use super::{AnalysisError, StiffnessSettings, WearLifeOptions, wear_life};
+use crate::dynamics::build::{face_gear_dynamics, frequencies, wear_excitation};
 use crate::dynamics::motion::{MotionAnalysis, MotionOptions, analyse_motion};
 use crate::dynamics::{DynamicResponse, Integrator, ResponseOptions, simulate};
+use crate::excitation::MeshCycleFunction;
 use crate::geometry::FaceGearDrive;
 use crate::io::csv_table::{CsvCell, CsvTable};
 use crate::io::plot::{Series, plot_lines_png};
@@ -24,8 +27,9 @@ use crate::signal::{
     Cepstrum, Detrend, Indicators, Spectrum, Window, amplitude_spectrum, envelope_spectrum,
     order_amplitude, real_cepstrum,
 };
-use crate::tca::{TcaOptions, run_tca};
-use crate::wear::{WearOptions, WearResult};
+use crate::tca::{TcaOptions, TcaResult, run_tca};
+use crate::wear::{ContactReport, WearOptions, WearResult};
+use std::f64::consts::TAU;
 use std::path::Path;
 
 /// Settings of the dynamics step.
@@ -38,13 +42,27 @@ pub struct DynamicsSettings {
     pub response: ResponseOptions,
     /// The motion analysis of each state (its own run from the static state).
     pub motion: MotionOptions,
+    /// Where each state's mesh stiffness comes from; `None`: the pair file's series
+    /// when it gives one, else the LTCA ([`MeshStiffnessSource::resolve`]).
+    pub stiffness_source: Option<MeshStiffnessSource>,
+    /// The form of the wear excitation the model integrates (both are reported).
+    pub wear_excitation: WearExcitationForm,
+    /// The penalty FE curve of the `penalty-fe` source (the `run` density, 12 x 21 x 3).
+    pub penalty_fe: StiffnessSettings,
 }
 
 impl DynamicsSettings {
     /// Defaults for a drive: new and worn at 5e7 and 15e7 cycles, 0.2 s recorded
     /// after 0.1 s of transient, 200 RK4 steps per mesh period; the motion analysis's
-    /// defaults ([`MotionOptions`]: 36 + 64 revolutions).
+    /// defaults ([`MotionOptions`]: 36 + 64 revolutions); the LTCA's k(t) of each state
+    /// (unless the pair file gives a series) and the loaded-TE wear excitation.
     pub fn new(drive: &FaceGearDrive) -> Self {
+        let mut penalty_fe = StiffnessSettings::new(drive);
+        penalty_fe.mesh.density = crate::mesh::MeshDensity {
+            width: 12,
+            height: 21,
+            thickness: 3,
+        };
         Self {
             worn_cycles: vec![0.0, 5e7, 15e7],
             torques: Vec::new(),
@@ -56,8 +74,18 @@ impl DynamicsSettings {
                 pinion_rotation_hz: frequencies(drive).pinion_hz,
             },
             motion: MotionOptions::default(),
+            stiffness_source: None,
+            wear_excitation: WearExcitationForm::default(),
+            penalty_fe,
         }
     }
+}
+
+/// The wear excitation of a worn state in both forms, at the LTCA's positions (mm).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WearExcitationPair {
+    pub loaded_te: Vec<f64>,
+    pub deviation: Vec<f64>,
 }
 
 /// One analysed response.
@@ -66,6 +94,14 @@ pub struct AnalysedResponse {
     pub label: String,
     pub cycles: f64,
     pub torque: f64,
+    /// The mesh stiffness the state's model integrated.
+    pub stiffness: StateStiffness,
+    /// Both forms of the wear excitation (worn states with the LTCA's figures).
+    pub wear_excitation: Option<WearExcitationPair>,
+    /// The LTCA's largest pressure away from the flank edges and with them (MPa), and
+    /// its largest share of a position's force within a cell of an edge (states with
+    /// the LTCA's figures).
+    pub ltca_pressure: Option<(f64, f64, f64)>,
     pub response: DynamicResponse,
     pub force: Indicators,
     pub accel: Indicators,
@@ -77,16 +113,26 @@ pub struct AnalysedResponse {
 #[derive(Debug, Clone)]
 pub struct DynamicsReport {
     pub drive: FaceGearDrive,
+    pub source: MeshStiffnessSource,
+    pub wear_excitation: WearExcitationForm,
     pub states: Vec<AnalysedResponse>,
     pub sweep: Vec<AnalysedResponse>,
-    pub mesh_stiffness_mean: f64,
     pub equivalent_mass: f64,
 }
 
-fn analyse(
+/// What one state's model is built from.
+struct StateInput {
     label: String,
     cycles: f64,
     torque: f64,
+    stiffness: StateStiffness,
+    wear: Option<MeshCycleFunction>,
+    wear_pair: Option<WearExcitationPair>,
+    ltca_pressure: Option<(f64, f64, f64)>,
+}
+
+fn analyse(
+    input: StateInput,
     r: DynamicResponse,
     fm: f64,
     motion: MotionAnalysis,
@@ -96,9 +142,12 @@ fn analyse(
     let spectrum = amplitude_spectrum(&r.accel, r.sample_rate, Window::Hann, Detrend::Mean)?;
     let order3 = order_amplitude(&spectrum, fm, 3)?;
     Ok(AnalysedResponse {
-        label,
-        cycles,
-        torque,
+        label: input.label,
+        cycles: input.cycles,
+        torque: input.torque,
+        stiffness: input.stiffness,
+        wear_excitation: input.wear_pair,
+        ltca_pressure: input.ltca_pressure,
         response: r,
         force,
         accel,
@@ -119,6 +168,28 @@ fn run_state(
     Ok((r?, m?))
 }
 
+/// Whether `w` is a run with the default wear options (any cycles) that holds every
+/// worn state of `worn`.
+fn covers(w: &WearResult, worn: &[f64]) -> bool {
+    w.options
+        == WearOptions {
+            cycles: w.options.cycles.clone(),
+            ..Default::default()
+        }
+        && worn
+            .iter()
+            .all(|c| w.snapshots.iter().any(|x| x.cycles == *c))
+}
+
+/// The label of a wear state.
+fn state_label(cycles: f64) -> String {
+    if cycles > 0.0 {
+        format!("worn {cycles:e} cycles")
+    } else {
+        "new".to_string()
+    }
+}
+
 impl DynamicsReport {
     /// Runs every state; `progress(done, total)` after each simulation.
     pub fn compute(
@@ -129,98 +200,42 @@ impl DynamicsReport {
         Self::compute_with_wear(drive, s, None, progress)
     }
 
-    /// As [`DynamicsReport::compute`], taking the worn flanks from `wear` (a run with
-    /// the default wear options, such as the wear step's) when it holds every worn
-    /// state, instead of running the wear simulation again.
+    /// As [`DynamicsReport::compute`], taking the worn flanks (and their LTCA figures)
+    /// from `wear` (a run with the default wear options, such as the wear step's) when
+    /// it holds every worn state, instead of running the wear simulation again.
     pub fn compute_with_wear(
         drive: &FaceGearDrive,
         s: &DynamicsSettings,
         wear: Option<&WearResult>,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Self, AnalysisError> {
+        s.validate(drive)?;
+        let source = MeshStiffnessSource::resolve(s.stiffness_source, drive)?;
         let tca = run_tca(drive, &TcaOptions::default())?;
+        let inputs = state_inputs(drive, &tca, s, source, wear)?;
         let fm = frequencies(drive).mesh_hz;
-        let torque = drive.pair.pinion_torque();
-        let worn: Vec<f64> = s.worn_cycles.iter().copied().filter(|c| *c > 0.0).collect();
-        let covers = |w: &WearResult| {
-            w.options
-                == WearOptions {
-                    cycles: w.options.cycles.clone(),
-                    ..Default::default()
-                }
-                && worn
-                    .iter()
-                    .all(|c| w.snapshots.iter().any(|x| x.cycles == *c))
-        };
-        let own;
-        let wear = match wear {
-            _ if worn.is_empty() => None,
-            Some(w) if covers(w) => Some(w),
-            _ => {
-                own = wear_life(
-                    drive,
-                    &WearLifeOptions::at_cycles(worn.clone()),
-                    &mut |_, _| {},
-                )?;
-                Some(&own)
-            }
-        };
-        let total = s.worn_cycles.len() + s.torques.len();
-        let mut done = 0;
-        let mut states = Vec::new();
-        for &c in &s.worn_cycles {
-            let excitation = match (&wear, c > 0.0) {
-                (Some(w), true) => {
-                    let snap = w
-                        .snapshots
-                        .iter()
-                        .find(|x| x.cycles == c)
-                        .ok_or(AnalysisError::NoWearState { cycles: c })?;
-                    // The loaded TE of the worn pair minus the new pair's where the
-                    // wear life ran on the loaded contact; else the first-contact TE.
-                    match (&w.new_report, &snap.report) {
-                        (Some(new), Some(worn)) => Some(loaded_wear_excitation(
-                            drive,
-                            &tca,
-                            &new.loaded_rotation,
-                            &worn.loaded_rotation,
-                        )),
-                        _ => {
-                            let te = snap
-                                .transmission_error
-                                .as_ref()
-                                .map_err(|e| AnalysisError::Tca(e.clone()))?;
-                            Some(wear_excitation(drive, &tca, te))
-                        }
-                    }
-                }
-                _ => None,
-            };
-            let model = face_gear_dynamics(drive, &tca, excitation, Some(torque));
+        let total = inputs.len();
+        let (mut states, mut sweep) = (Vec::new(), Vec::new());
+        let n_states = s.worn_cycles.len();
+        for (i, input) in inputs.into_iter().enumerate() {
+            let model = face_gear_dynamics(drive, &tca, input.wear.clone(), Some(input.torque))
+                .with_stiffness(input.stiffness.series.clone());
             let (r, motion) = run_state(&model, s)?;
-            let label = if c > 0.0 {
-                format!("worn {c:e} cycles")
+            let a = analyse(input, r, fm, motion)?;
+            if i < n_states {
+                states.push(a);
             } else {
-                "new".to_string()
-            };
-            states.push(analyse(label, c, torque, r, fm, motion)?);
-            done += 1;
-            progress(done, total);
-        }
-        let mut sweep = Vec::new();
-        for &t in &s.torques {
-            let model = face_gear_dynamics(drive, &tca, None, Some(t));
-            let (r, motion) = run_state(&model, s)?;
-            sweep.push(analyse(format!("{} N m", t * 1e-3), 0.0, t, r, fm, motion)?);
-            done += 1;
-            progress(done, total);
+                sweep.push(a);
+            }
+            progress(i + 1, total);
         }
         let model = face_gear_dynamics(drive, &tca, None, None);
         Ok(Self {
             drive: drive.clone(),
+            source,
+            wear_excitation: s.wear_excitation,
             states,
             sweep,
-            mesh_stiffness_mean: model.stiffness.k0,
             equivalent_mass: model.params.equivalent_mass(),
         })
     }
@@ -236,14 +251,15 @@ impl DynamicsReport {
                 continue;
             }
             response_lists(&mut s, prefix, set)?;
+            stiffness_keys(&mut s, prefix, set)?;
             motion_labels(&mut s, prefix, set);
             response_counts(&mut s, prefix, set);
         }
         Ok(s)
     }
 
-    /// The mesh and rotation frequencies (Hz), the mean mesh stiffness and the
-    /// equivalent mass (kg).
+    /// The mesh and rotation frequencies (Hz), the equivalent mass (kg), the mesh
+    /// stiffness source and the wear excitation's form.
     fn model_keys(&self, s: &mut Summary) -> Result<(), AnalysisError> {
         let f = frequencies(&self.drive);
         let (fm, f1, f2) = (f.mesh_hz, f.pinion_hz, f.face_gear_hz);
@@ -251,11 +267,12 @@ impl DynamicsReport {
             ("mesh_frequency_hz", fm),
             ("pinion_rotation_hz", f1),
             ("face_gear_rotation_hz", f2),
-            ("mesh_stiffness_mean_n_per_mm", self.mesh_stiffness_mean),
             ("equivalent_mass_kg", self.equivalent_mass * 1e3),
         ] {
             s.set_f64(k, v)?;
         }
+        s.set_str("mesh_stiffness_source", self.source.name());
+        s.set_str("wear_excitation_form", self.wear_excitation.name());
         Ok(())
     }
 
@@ -268,6 +285,7 @@ impl DynamicsReport {
         let t0 = all.first().map_or(0.0, |a| a.response.t[0]);
         write_time_series(out, &all, t0)?;
         write_poincare(out, &all)?;
+        write_mesh_stiffness(out, &all)?;
         let spectra = AccelSpectra::of(&all)?;
         write_spectrum(out, &all, &spectra.spectra)?;
         let name = &self.drive.pair.name;
@@ -276,6 +294,187 @@ impl DynamicsReport {
         spectra.plot(out, name, &all, fm, period)?;
         summary.write(&out.join("summary.json"))?;
         Ok(())
+    }
+}
+
+/// The model inputs of every wear state and then every torque of the sweep: the mesh
+/// stiffness of `source` and the wear excitation.
+fn state_inputs(
+    drive: &FaceGearDrive,
+    tca: &TcaResult,
+    s: &DynamicsSettings,
+    source: MeshStiffnessSource,
+    wear: Option<&WearResult>,
+) -> Result<Vec<StateInput>, AnalysisError> {
+    let omega = TAU * frequencies(drive).mesh_hz;
+    let torque = drive.pair.pinion_torque();
+    let worn: Vec<f64> = s.worn_cycles.iter().copied().filter(|c| *c > 0.0).collect();
+    let own;
+    let wear = match wear {
+        _ if worn.is_empty() => None,
+        Some(w) if covers(w, &worn) => Some(w),
+        _ => {
+            own = wear_life(
+                drive,
+                &WearLifeOptions::at_cycles(worn.clone()),
+                &mut |_, _| {},
+            )?;
+            Some(&own)
+        }
+    };
+    // The LTCA figures of every state (new first): the stiffness of the LTCA source,
+    // the wear excitation and the edge figures whatever the source.
+    let mut cycles = vec![0.0];
+    cycles.extend(s.worn_cycles.iter().copied().filter(|c| *c > 0.0));
+    let loaded = wear.is_some_and(|w| w.new_report.is_some());
+    let reports = if source == MeshStiffnessSource::Ltca || loaded {
+        Some(ltca_reports(drive, &cycles, wear)?)
+    } else {
+        None
+    };
+    let report_of = |c: f64| {
+        reports
+            .as_ref()
+            .and_then(|r| cycles.iter().position(|x| *x == c).map(|i| &r[i]))
+    };
+    let fixed = |d: &FaceGearDrive| face_gear_dynamics(d, tca, None, None).stiffness;
+    let series_for_all = match source {
+        MeshStiffnessSource::Iso6336 => {
+            let mut d = drive.clone();
+            d.pair.dynamics.mesh_stiffness = None;
+            Some(StateStiffness::from_series(fixed(&d)))
+        }
+        MeshStiffnessSource::PairFile => Some(StateStiffness::from_series(fixed(drive))),
+        _ => None,
+    };
+    if let Some(st) = &series_for_all {
+        check_positive(&st.series, source)?;
+    }
+    let fe = if source == MeshStiffnessSource::PenaltyFe {
+        Some(penalty_fe_samples(
+            drive,
+            &s.penalty_fe,
+            &s.worn_cycles,
+            wear,
+        )?)
+    } else {
+        None
+    };
+    let mut inputs = Vec::new();
+    for (i, &c) in s.worn_cycles.iter().enumerate() {
+        let stiffness = match (&series_for_all, &fe, report_of(c)) {
+            (Some(st), _, _) => st.clone(),
+            (None, Some(fe), _) => StateStiffness::from_samples(&fe[i], omega)?,
+            (None, None, Some(r)) => StateStiffness::from_samples(&r.mesh_stiffness, omega)?,
+            (None, None, None) => return Err(AnalysisError::NoWearState { cycles: c }),
+        };
+        let (wear_fn, wear_pair) =
+            worn_excitation(drive, tca, s, wear, c, report_of(0.0), report_of(c))?;
+        inputs.push(StateInput {
+            label: state_label(c),
+            cycles: c,
+            torque,
+            stiffness,
+            wear: wear_fn,
+            wear_pair,
+            ltca_pressure: report_of(c).map(|r| {
+                (
+                    r.max_interior_pressure,
+                    r.max_pressure,
+                    r.max_edge_force_fraction,
+                )
+            }),
+        });
+    }
+    let sweep_samples = match source {
+        MeshStiffnessSource::Ltca if !s.torques.is_empty() => {
+            Some(ltca_torque_samples(drive, &s.torques)?)
+        }
+        MeshStiffnessSource::PenaltyFe if !s.torques.is_empty() => Some(
+            s.torques
+                .iter()
+                .map(|&t| {
+                    let mut fe = s.penalty_fe.clone();
+                    fe.options.contact.torque = t;
+                    Ok(penalty_fe_samples(drive, &fe, &[0.0], None)?.remove(0))
+                })
+                .collect::<Result<Vec<_>, AnalysisError>>()?,
+        ),
+        _ => None,
+    };
+    for (i, &t) in s.torques.iter().enumerate() {
+        let stiffness = match (&series_for_all, &sweep_samples) {
+            (Some(st), _) => st.clone(),
+            (None, Some(k)) => StateStiffness::from_samples(&k[i], omega)?,
+            (None, None) => unreachable!("the LTCA and FE sources sample every torque"),
+        };
+        inputs.push(StateInput {
+            label: format!("{} N m", t * 1e-3),
+            cycles: 0.0,
+            torque: t,
+            stiffness,
+            wear: None,
+            wear_pair: None,
+            ltca_pressure: None,
+        });
+    }
+    Ok(inputs)
+}
+
+/// The wear excitation of state `c` in the settings' form, and both forms where the
+/// LTCA's figures of the new and worn flanks are known; the first-contact TE where the
+/// wear life ran on the Hertz contact.
+#[allow(clippy::too_many_arguments)]
+fn worn_excitation(
+    drive: &FaceGearDrive,
+    tca: &TcaResult,
+    s: &DynamicsSettings,
+    wear: Option<&WearResult>,
+    c: f64,
+    new: Option<&ContactReport>,
+    worn: Option<&ContactReport>,
+) -> Result<(Option<MeshCycleFunction>, Option<WearExcitationPair>), AnalysisError> {
+    let (Some(w), true) = (wear, c > 0.0) else {
+        return Ok((None, None));
+    };
+    if let (Some(new), Some(worn)) = (new, worn) {
+        let both = WearExcitationPair {
+            loaded_te: wear_excitation_of(drive, tca, WearExcitationForm::LoadedTe, new, worn)
+                .values,
+            deviation: wear_excitation_of(drive, tca, WearExcitationForm::Deviation, new, worn)
+                .values,
+        };
+        let chosen = wear_excitation_of(drive, tca, s.wear_excitation, new, worn);
+        return Ok((Some(chosen), Some(both)));
+    }
+    let snap = w
+        .snapshots
+        .iter()
+        .find(|x| x.cycles == c)
+        .ok_or(AnalysisError::NoWearState { cycles: c })?;
+    let te = snap
+        .transmission_error
+        .as_ref()
+        .map_err(|e| AnalysisError::Tca(e.clone()))?;
+    Ok((Some(wear_excitation(drive, tca, te)), None))
+}
+
+/// Refuses a series that falls to zero or below over a mesh period.
+fn check_positive(
+    k: &crate::excitation::FourierStiffness,
+    source: MeshStiffnessSource,
+) -> Result<(), AnalysisError> {
+    let period = TAU / k.omega;
+    let min = (0..1024)
+        .map(|i| k.at(period * i as f64 / 1024.0))
+        .fold(f64::INFINITY, f64::min);
+    if min > 0.0 {
+        Ok(())
+    } else {
+        Err(AnalysisError::NonPositiveStiffness {
+            origin: source.name(),
+            min_n_per_mm: min,
+        })
     }
 }
 
@@ -303,6 +502,125 @@ fn write_time_series(out: &Path, all: &[&AnalysedResponse], t0: f64) -> Result<(
         time.push_nums(&row);
     }
     time.write(&out.join("dynamics_time.csv"))?;
+    Ok(())
+}
+
+/// `dynamics_mesh_stiffness.csv`: per state, the mesh stiffness samples the series
+/// was fitted to (where there are samples) and the series at the same times, and both
+/// forms of the wear excitation, over one mesh period.
+fn write_mesh_stiffness(out: &Path, all: &[&AnalysedResponse]) -> Result<(), AnalysisError> {
+    let mut table = CsvTable::new([
+        "state",
+        "position",
+        "t_over_mesh_period",
+        "km_sample_n_per_mm",
+        "km_series_n_per_mm",
+        "e_wear_loaded_te_um",
+        "e_wear_deviation_um",
+    ]);
+    for a in all {
+        let st = &a.stiffness;
+        let n = if st.samples.is_empty() {
+            64
+        } else {
+            st.samples.len()
+        };
+        let period = TAU / st.series.omega;
+        for k in 0..n {
+            let x = k as f64 / n as f64;
+            let num = |v: Option<f64>| v.map_or(CsvCell::Text(String::new()), CsvCell::Num);
+            table.push_row(vec![
+                CsvCell::Text(column_label(a)),
+                CsvCell::Num(k as f64),
+                CsvCell::Num(x),
+                num(st.samples.get(k).copied()),
+                CsvCell::Num(st.series.at(x * period)),
+                num(a
+                    .wear_excitation
+                    .as_ref()
+                    .and_then(|w| w.loaded_te.get(k))
+                    .map(|v| v * 1e3)),
+                num(a
+                    .wear_excitation
+                    .as_ref()
+                    .and_then(|w| w.deviation.get(k))
+                    .map(|v| v * 1e3)),
+            ]);
+        }
+    }
+    table.write(&out.join("dynamics_mesh_stiffness.csv"))?;
+    Ok(())
+}
+
+/// The per-state mesh stiffness keys of `set`: $k_0$, the relative amplitude, the
+/// Fourier order and coefficients (one list per state and kind), the largest wear
+/// excitation of both forms, and the LTCA's pressures away from and at the flank edges.
+fn stiffness_keys(
+    s: &mut Summary,
+    prefix: &str,
+    set: &[AnalysedResponse],
+) -> Result<(), AnalysisError> {
+    let max_abs = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let lists: Vec<(&str, Vec<f64>)> = vec![
+        (
+            "mesh_stiffness_k0_n_per_mm",
+            set.iter().map(|a| a.stiffness.series.k0).collect(),
+        ),
+        (
+            "mesh_stiffness_amplitude_rel",
+            set.iter().map(|a| a.stiffness.amplitude_rel).collect(),
+        ),
+        (
+            "mesh_stiffness_fourier_order",
+            set.iter()
+                .map(|a| a.stiffness.series.cos.len() as f64)
+                .collect(),
+        ),
+        (
+            "e_wear_loaded_te_max_abs_um",
+            set.iter()
+                .map(|a| {
+                    a.wear_excitation
+                        .as_ref()
+                        .map_or(0.0, |w| max_abs(&w.loaded_te) * 1e3)
+                })
+                .collect(),
+        ),
+        (
+            "e_wear_deviation_max_abs_um",
+            set.iter()
+                .map(|a| {
+                    a.wear_excitation
+                        .as_ref()
+                        .map_or(0.0, |w| max_abs(&w.deviation) * 1e3)
+                })
+                .collect(),
+        ),
+    ];
+    for (k, v) in lists {
+        s.set_f64_list(format!("{prefix}{k}"), &v)?;
+    }
+    if set.iter().all(|a| a.ltca_pressure.is_some()) {
+        let p = |i: usize| -> Vec<f64> {
+            set.iter()
+                .map(|a| a.ltca_pressure.map_or(0.0, |p| [p.0, p.1, p.2][i]))
+                .collect()
+        };
+        s.set_f64_list(format!("{prefix}ltca_interior_max_pressure_mpa"), &p(0))?;
+        s.set_f64_list(format!("{prefix}ltca_max_pressure_with_edges_mpa"), &p(1))?;
+        s.set_f64_list(format!("{prefix}ltca_max_edge_force_fraction"), &p(2))?;
+    }
+    for a in set {
+        let l = column_label(a);
+        s.set_f64_list(
+            format!("{prefix}mesh_stiffness_cos_n_per_mm_{l}"),
+            &a.stiffness.series.cos,
+        )?;
+        s.set_f64_list(
+            format!("{prefix}mesh_stiffness_sin_n_per_mm_{l}"),
+            &a.stiffness.series.sin,
+        )?;
+    }
     Ok(())
 }
 

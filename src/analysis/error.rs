@@ -51,6 +51,21 @@ pub enum AnalysisError {
     /// A wear life handed to a later stage lacks a wear state it needs.
     #[error("dynamics: no wear state at {cycles:e} cycles")]
     NoWearState { cycles: f64 },
+    /// A pair-file field a chosen option needs is missing.
+    #[error("{needed_by} needs `{field}` in the pair file")]
+    Missing {
+        field: &'static str,
+        needed_by: &'static str,
+    },
+    /// A series has too few samples or a sample that is not finite.
+    #[error("{field}: {count} samples, at least 1 and every one finite needed")]
+    Series { field: &'static str, count: usize },
+    /// A mesh stiffness that falls to zero or below over the cycle.
+    #[error("mesh stiffness from the {origin}: falls to {min_n_per_mm:e} N/mm, must stay positive")]
+    NonPositiveStiffness {
+        origin: &'static str,
+        min_n_per_mm: f64,
+    },
     /// The generated face-gear surface misses the equation of meshing.
     #[error("face-gear generation: meshing residual {residual:e} exceeds {limit:e}")]
     MeshingResidual { residual: f64, limit: f64 },

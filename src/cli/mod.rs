@@ -138,6 +138,13 @@ pub struct DynamicsArgs {
     /// Transient pinion revolutions of the motion analysis.
     #[arg(long = "section-transient-revolutions", default_value_t = 36)]
     pub section_transient_revolutions: usize,
+    /// Source of each state's mesh stiffness k(t) [default: the pair file's
+    /// `[dynamics.mesh_stiffness]` when it gives one, else the LTCA of each state].
+    #[arg(long = "stiffness-source", value_enum)]
+    pub stiffness_source: Option<crate::analysis::MeshStiffnessSource>,
+    /// Form of the wear excitation e_wear the model integrates (both are reported).
+    #[arg(long = "wear-excitation", value_enum, default_value_t = crate::analysis::WearExcitationForm::LoadedTe)]
+    pub wear_excitation: crate::analysis::WearExcitationForm,
 }
 
 /// `--integrator`.
@@ -180,7 +187,10 @@ fn run_dynamics_command(args: &DynamicsArgs) -> Result<(), Error> {
     s.motion.steps_per_mesh = args.steps_per_mesh;
     s.motion.revolutions = args.section_revolutions;
     s.motion.transient_revolutions = args.section_transient_revolutions;
+    s.stiffness_source = args.stiffness_source;
+    s.wear_excitation = args.wear_excitation;
     s.validate(&drive).map_err(limits::option_error)?;
+    crate::analysis::MeshStiffnessSource::resolve(s.stiffness_source, &drive)?;
     check_dynamics_memory(&s, &pair)?;
     if args.torque_nm.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
         return Err(Error::Check {
@@ -591,18 +601,10 @@ fn run_pipeline(args: &GeometryArgs) -> Result<(), Error> {
     stiffness_settings.mesh.density = RUN_STIFFNESS_DENSITY.parse()?;
     stiffness_settings.worn_cycles = wear.result.snapshots.last().map_or(0.0, |s| s.cycles);
     let stiffness = analysis.stiffness(&stiffness_settings, Some(&wear.result), &mut |_, _| {})?;
-    // The dynamic response, new against worn at the wear step's cycles, with the FE
-    // mesh stiffness of the new flanks (t = 0 at the pitch-point position) unless the
-    // pair file gives its own series.
-    let mut dyn_drive = geometry.drive.clone();
-    if dyn_drive.pair.dynamics.mesh_stiffness.is_none() {
-        let fit = &stiffness.new.curve.fit;
-        dyn_drive.pair.dynamics.mesh_stiffness = Some(crate::gear_data::MeshStiffnessSeries {
-            k0_n_per_mm: fit.mean,
-            cos_n_per_mm: fit.cos.clone(),
-            sin_n_per_mm: fit.sin.clone(),
-        });
-    }
+    // The dynamic response, new against worn at the wear step's cycles, each state with
+    // the k(t) and loaded TE of the wear life's LTCA on its flanks (unless the pair file
+    // gives its own series).
+    let dyn_drive = geometry.drive.clone();
     let mut dyn_settings = DynamicsSettings::new(&dyn_drive);
     dyn_settings.worn_cycles = std::iter::once(0.0)
         .chain(wear.result.snapshots.iter().map(|s| s.cycles))

@@ -64,6 +64,16 @@ pub struct FaceGearDynamics {
 pub type State = SVector<f64, 12>;
 
 impl FaceGearDynamics {
+    /// The model with the mesh stiffness `stiffness` instead of its own; the mesh
+    /// damping $c_m = 2\zeta_m\sqrt{k_0 m_e}$ follows the new $k_0$.
+    pub fn with_stiffness(mut self, stiffness: FourierStiffness) -> Self {
+        if self.stiffness.k0 > 0.0 {
+            self.params.mesh_damping *= (stiffness.k0 / self.stiffness.k0).sqrt();
+        }
+        self.stiffness = stiffness;
+        self
+    }
+
     /// Mesh deflection $\delta$ and its rate at time `t`.
     pub fn deflection(&self, t: f64, y: &State) -> (f64, f64) {
         let v = &self.params.coupling;

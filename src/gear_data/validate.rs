@@ -354,6 +354,19 @@ impl GearPair {
         }
         if let Some(k) = &d.mesh_stiffness {
             positive("dynamics.mesh_stiffness.k0_n_per_mm", k.k0_n_per_mm)?;
+            // An omitted list is a series of the other kind alone; two lists of
+            // different lengths are a slip of the pen.
+            let (nc, ns) = (k.cos_n_per_mm.len(), k.sin_n_per_mm.len());
+            if nc > 0 && ns > 0 && nc != ns {
+                return Err(PairError::invalid(
+                    "dynamics.mesh_stiffness.sin_n_per_mm",
+                    format!("{} harmonics", k.sin_n_per_mm.len()),
+                    format!(
+                        "must have as many harmonics as cos_n_per_mm ({}) or be omitted",
+                        k.cos_n_per_mm.len()
+                    ),
+                ));
+            }
             let amplitude: f64 = k
                 .cos_n_per_mm
                 .iter()
