@@ -63,6 +63,28 @@ pub struct FaceGearDynamics {
 /// State: $(q, \dot q)$.
 pub type State = SVector<f64, 12>;
 
+/// The regions of the backlash: in contact on the drive side ($\delta > b$), apart
+/// ($|\delta| \le b$), in contact on the back side ($\delta < -b$).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BacklashRegion {
+    Drive,
+    Apart,
+    Back,
+}
+
+impl BacklashRegion {
+    /// The region named by the sides of the switching functions $(\delta - b,
+    /// \delta + b)$ ([`FaceGearDynamics::switching`]), `None` on a surface.
+    pub fn of_sides(side: &[f64]) -> Option<Self> {
+        match side {
+            [s0, _] if *s0 > 0.0 => Some(Self::Drive),
+            [_, s1] if *s1 < 0.0 => Some(Self::Back),
+            [s0, s1] if *s0 < 0.0 && *s1 > 0.0 => Some(Self::Apart),
+            _ => None,
+        }
+    }
+}
+
 impl FaceGearDynamics {
     /// The model with the mesh stiffness `stiffness` instead of its own; the mesh
     /// damping $c_m = 2\zeta_m\sqrt{k_0 m_e}$ follows the new $k_0$.
@@ -109,10 +131,32 @@ impl FaceGearDynamics {
         }
     }
 
+    /// Mesh force (N) with the law of the backlash region `region`, continued past
+    /// its boundary: $k(t)(\delta - b) + c_m\dot\delta$ on the drive side,
+    /// $k(t)(\delta + b) + c_m\dot\delta$ on the back side, 0 apart.
+    pub fn mesh_force_in(&self, t: f64, y: &State, region: BacklashRegion) -> f64 {
+        let (d, dd) = self.deflection(t, y);
+        let b = self.params.backlash_half;
+        let shift = match region {
+            BacklashRegion::Apart => return 0.0,
+            BacklashRegion::Drive => -b,
+            BacklashRegion::Back => b,
+        };
+        self.stiffness.at(t) * (d + shift) + self.params.mesh_damping * dd
+    }
+
     /// Right-hand side of the first-order system.
     pub fn rhs(&self, t: f64, y: &State) -> State {
+        self.rhs_with_force(y, self.mesh_force(t, y))
+    }
+
+    /// Right-hand side with the mesh law of `region` ([`Self::mesh_force_in`]).
+    pub fn rhs_in_region(&self, t: f64, y: &State, region: BacklashRegion) -> State {
+        self.rhs_with_force(y, self.mesh_force_in(t, y, region))
+    }
+
+    fn rhs_with_force(&self, y: &State, f: f64) -> State {
         let p = &self.params;
-        let f = self.mesh_force(t, y);
         let mut out = State::zeros();
         for i in 0..6 {
             out[i] = y[6 + i];

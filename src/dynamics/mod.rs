@@ -12,5 +12,5 @@ pub mod poincare;
 pub mod response;
 pub mod sdof;
 
-pub use face_gear_model::{FaceGearDynamics, LumpedParameters};
+pub use face_gear_model::{BacklashRegion, FaceGearDynamics, LumpedParameters};
 pub use response::{DynamicResponse, DynamicsError, Integrator, ResponseOptions, simulate};

@@ -12,7 +12,7 @@
 //! that never repeats (e.g. a chaotic or quasi-periodic response) is kept and flagged. Recorded: mesh force $F(t)$, pinion acceleration
 //! $\ddot x_p(t)$ (m/s^2) and the deflection $\delta(t)$.
 
-use super::face_gear_model::{FaceGearDynamics, State};
+use super::face_gear_model::{BacklashRegion, FaceGearDynamics, State};
 use crate::ode::{Dopri5Params, Observer, OdeError, OdeSystem, Stats, dopri5, rk4};
 use nalgebra::SVector;
 
@@ -26,6 +26,14 @@ impl OdeSystem<12> for FaceGearDynamics {
     fn events(&self, t: f64, y: &SVector<f64, 12>, out: &mut [f64]) {
         let g = self.switching(t, y);
         out[..2].copy_from_slice(&g);
+    }
+    /// The law of the backlash region the step starts in (the geometric one on a
+    /// surface).
+    fn rhs_in(&self, t: f64, y: &SVector<f64, 12>, side: &[f64]) -> SVector<f64, 12> {
+        match BacklashRegion::of_sides(side) {
+            Some(region) => self.rhs_in_region(t, y, region),
+            None => FaceGearDynamics::rhs(self, t, y),
+        }
     }
 }
 

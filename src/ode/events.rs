@@ -12,8 +12,12 @@ use super::{Observer, OdeError, OdeSystem};
 use nalgebra::SVector;
 
 /// Events are located to this relative accuracy in $t$ (of $\max(|t|, h)$); the
-/// absolute floor is [`crate::math::tolerance::ROOT_TOL`] of the root finder.
-pub const EVENT_RTOL: f64 = 1e-12;
+/// absolute floor is [`crate::math::tolerance::ROOT_TOL`] of the root finder
+/// ($10^{-13}$, which governs beyond 0.1 s). It was $10^{-12}$: 3e-12 s late in a
+/// face-gear record, where the mesh damping force jumps by $c_m\dot\delta$ at a
+/// backlash surface, that error kicked the Lyapunov neighbour by half its distance at
+/// every event and made a period-2 motion look chaotic (`tests/dynamics_chaos_check.rs`).
+pub const EVENT_RTOL: f64 = 1e-15;
 
 /// Sign of `g`: +1, -1, or 0 for zero.
 pub(crate) fn sign(g: f64) -> f64 {

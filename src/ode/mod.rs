@@ -56,11 +56,13 @@
 //! Appl. 39 (2000) 43-54). The integrators therefore check the signs of the switching
 //! functions $g_k(t, y)$ at the end of every (accepted) step; on a change they locate
 //! the earliest root $t^*$ by Brent's method ([`crate::math::brent`]), to
-//! [`events::EVENT_RTOL`] $= 10^{-12}$ relative in $t$, end the step at $t^*$, report
-//! the event and restart there:
+//! [`events::EVENT_RTOL`] $= 10^{-15}$ relative in $t$ (floored at the root finder's
+//! $10^{-13}$), end the step at $t^*$, report the event and restart there:
 //! - RK4 solves $g_k(\Phi_{t - t_n}(y_n)) = 0$, $\Phi_s$ the RK4 step of length $s$
-//!   (the located state is exactly the method's), and then steps on to the next
-//!   point of its regular grid;
+//!   with every stage on the law of the region the step starts in
+//!   ([`OdeSystem::rhs_in`], continued past the surface), so the located state is
+//!   exactly the method's on one smooth law, and then steps on to the next point of
+//!   its regular grid;
 //! - DOPRI5 first solves $g_k(u(t)) = 0$ on the dense output $u$ of the step across
 //!   the kink, then (by default, [`Dopri5Params::refine_events`]) the same equation
 //!   on the method's own step $\Phi_{t - t_n}(y_n)$ in a bracket around that root:

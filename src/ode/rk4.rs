@@ -10,19 +10,21 @@ use nalgebra::SVector;
 pub const MAX_EVENTS_PER_STEP: usize = 1000;
 
 /// One classical RK4 step of length `h` from $(t, y)$ with $k_1 = f(t, y)$ given
-/// (3 new evaluations of $f$).
+/// (3 new evaluations of $f$), every stage in the region of `side`
+/// ([`OdeSystem::rhs_in`]).
 fn step<S: OdeSystem<N> + ?Sized, const N: usize>(
     system: &S,
     t: f64,
     y: &SVector<f64, N>,
     k1: &SVector<f64, N>,
     h: f64,
+    side: &[f64],
     evals: &mut usize,
 ) -> SVector<f64, N> {
     let half = 0.5 * h;
-    let k2 = system.rhs(t + half, &(y + k1 * half));
-    let k3 = system.rhs(t + half, &(y + k2 * half));
-    let k4 = system.rhs(t + h, &(y + k3 * h));
+    let k2 = system.rhs_in(t + half, &(y + k1 * half), side);
+    let k3 = system.rhs_in(t + half, &(y + k2 * half), side);
+    let k4 = system.rhs_in(t + h, &(y + k3 * h), side);
     *evals += 3;
     y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
 }
@@ -40,7 +42,10 @@ fn finite<const N: usize>(y: &SVector<f64, N>) -> bool {
 /// $g_k(\Phi_{t - t_n}(y_n))$ on $[t_n, t_{n+1}]$ by Brent's method, $\Phi_s$ being the
 /// RK4 step of length $s$ (so the located point is exactly what the method gives);
 /// the step is ended at $t^*$, the event reported, and the integration continues
-/// from $t^*$ to the next grid point.
+/// from $t^*$ to the next grid point. Every stage evaluates the law of the region the
+/// step starts in ([`OdeSystem::rhs_in`] with the current sides), continued past the
+/// surface while the event is located, so no stage straddles a discontinuity of a
+/// piecewise-smooth system.
 pub fn rk4<S, O, const N: usize>(
     system: &S,
     t0: f64,
@@ -66,7 +71,7 @@ where
     let mut events = EventState::new(system, t0, &y0)?;
     let mut stats = Stats::default();
     let (mut t, mut y) = (t0, y0);
-    let mut k1 = system.rhs(t, &y);
+    let mut k1 = system.rhs_in(t, &y, &events.side);
     stats.rhs_evals += 1;
     if !finite(&k1) {
         return Err(OdeError::NonFinite { t });
@@ -83,7 +88,15 @@ where
         let t_grid = if i == n { t_end } else { t0 + i as f64 * h };
         let mut count = 0;
         loop {
-            let y1 = step(system, t, &y, &k1, t_grid - t, &mut stats.rhs_evals);
+            let y1 = step(
+                system,
+                t,
+                &y,
+                &k1,
+                t_grid - t,
+                &events.side,
+                &mut stats.rhs_evals,
+            );
             if !finite(&y1) {
                 return Err(OdeError::NonFinite { t: t_grid });
             }
@@ -105,7 +118,7 @@ where
                 }
             }
             stats.accepted += 1;
-            k1 = system.rhs(t, &y);
+            k1 = system.rhs_in(t, &y, &events.side);
             stats.rhs_evals += 1;
             if !finite(&k1) {
                 return Err(OdeError::NonFinite { t });
@@ -138,13 +151,15 @@ fn locate<S: OdeSystem<N> + ?Sized, const N: usize>(
 ) -> Result<Option<(f64, SVector<f64, N>, usize)>, OdeError> {
     let tol = location_tol(t_a, t_b);
     let evals = &mut stats.rhs_evals;
+    // The partial steps continue the law of the step's region past the surface.
+    let side = &events.side;
     let state_at = |tt: f64, evals: &mut usize| {
         if tt <= t_a {
             *y_a
         } else if tt >= t_b {
             *y_b
         } else {
-            step(system, t_a, y_a, k1, tt - t_a, evals)
+            step(system, t_a, y_a, k1, tt - t_a, side, evals)
         }
     };
     let mut best: Option<(f64, usize)> = None;

@@ -22,6 +22,18 @@ pub trait OdeSystem<const N: usize> {
 
     /// Writes $g_k(t, y)$ into `out[k]` for every `k < event_count()`.
     fn events(&self, _t: f64, _y: &SVector<f64, N>, _out: &mut [f64]) {}
+
+    /// The right-hand side of the region that `side` names (`side[k]` the sign of
+    /// $g_k$ on the trajectory's side of surface $k$, 0 while on it). A piecewise-smooth
+    /// system returns the law of that region continued past its boundary, so that no
+    /// stage of a step samples the other law: the step is smooth up to the located
+    /// event, where the side flips (event-driven integration; Hairer, Norsett & Wanner,
+    /// *Solving ODEs I*, 2nd ed., sec. II.6, "discontinuous equations"). By default
+    /// the sides are ignored: [`rhs`](Self::rhs).
+    fn rhs_in(&self, t: f64, y: &SVector<f64, N>, side: &[f64]) -> SVector<f64, N> {
+        let _ = side;
+        self.rhs(t, y)
+    }
 }
 
 /// Receives the output of an integration.
