@@ -267,7 +267,12 @@ fn wear_writes_lists_per_cycles_and_a_torque_sweep() {
     assert!(p[1] > p[0] && p[0] > 0.0 && g[1] > g[0] && g[0] > 0.0);
     assert!(p[0] > g[0]);
     assert_eq!(list("pinion_wear_at_pitch_um").len(), 2);
-    assert!(s["stages"].as_u64().unwrap() >= 2);
+    // Stages do not end at the requested states: 2e6 cycles stay within the first
+    // stage's threshold, so the rates are those of the new flanks throughout and the
+    // wear at 1e6 cycles is exactly half of that at 2e6 (Archard, constant pressure).
+    assert_eq!(s["stages"].as_u64(), Some(1));
+    assert!((p[1] - 2.0 * p[0]).abs() < 1e-9 * p[1], "{p:?}");
+    assert!((g[1] - 2.0 * g[0]).abs() < 1e-9 * g[1], "{g:?}");
     let sweep = list("torque_sweep_pinion_wear_max_um");
     assert_eq!(list("torque_sweep_nm"), vec![100.0, 200.0]);
     assert!(sweep[1] > sweep[0]);

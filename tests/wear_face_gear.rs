@@ -247,11 +247,29 @@ fn staged_run_reports_its_stages_and_ends_on_the_requested_cycles() {
     let r = run_wear(&d, &o, &mut |c, s| calls.push((c, s))).unwrap();
     assert!(r.stages >= 2);
     assert_eq!(calls.len(), r.stages);
-    assert!(calls.iter().any(|c| c.0 == 5e6) && calls.last().unwrap().0 == 1e7);
+    assert_eq!(calls.last().unwrap().0, 1e7);
     assert_eq!(
         r.snapshots.iter().map(|s| s.cycles).collect::<Vec<_>>(),
         vec![5e6, 1e7]
     );
     // No stage adds more than the threshold (2 um) while the flanks are rebuilt.
     assert!(r.snapshots[0].map.pinion.max_depth() <= 2e-3 * r.snapshots[0].stages as f64 + 1e-12);
+    // Each state is the same whatever other states are asked for: the stages do not
+    // end at requested counts (a count inside a stage takes that stage's wear part way).
+    for (alone, i) in [(5e6, 0), (1e7, 1)] {
+        let single = WearOptions {
+            cycles: vec![alone],
+            ..o.clone()
+        };
+        let s = run_wear(&d, &single, &mut |_, _| {}).unwrap();
+        let (a, b) = (&s.snapshots[0].map, &r.snapshots[i].map);
+        let scale = b.pinion.max_depth();
+        for (flank_a, flank_b) in [(&a.pinion, &b.pinion), (&a.face_gear, &b.face_gear)] {
+            for (ra, rb) in flank_a.depth.iter().zip(&flank_b.depth) {
+                for (x, y) in ra.iter().zip(rb) {
+                    assert!((x - y).abs() <= 1e-9 * scale, "{alone:e} cycles: {x} vs {y}");
+                }
+            }
+        }
+    }
 }

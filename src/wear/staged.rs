@@ -257,54 +257,65 @@ pub fn run_wear_with(
         StageContact::Rates(r) => r,
         StageContact::Stopped(source) => return Err(stage_error(0, 0.0)(source)),
     };
+    // The stages run to the last requested cycles, each as long as the threshold
+    // allows; a requested state inside a stage is that stage's wear taken part way
+    // (the rates are constant over a stage), so the stages, and every state, are the
+    // same whatever other states are asked for.
+    let last = options.cycles[options.cycles.len() - 1];
+    let mut pending = options.cycles.iter().copied().peekable();
     let mut done = 0.0;
     let mut stages = 0;
     let mut snapshots = Vec::new();
     let mut update_stopped = None;
-    for &target in &options.cycles {
-        while done < target {
-            if options.update_geometry && stages > 0 && update_stopped.is_none() {
-                match contact.stage(&map, k, stages, done)? {
-                    StageContact::Rates(r) => rates = r,
-                    StageContact::Stopped(e) => update_stopped = Some((done, e)),
-                }
+    while pending.peek().is_some() {
+        if options.update_geometry && stages > 0 && update_stopped.is_none() {
+            match contact.stage(&map, k, stages, done)? {
+                StageContact::Rates(r) => rates = r,
+                StageContact::Stopped(e) => update_stopped = Some((done, e)),
             }
-            let max_rate = rates
-                .0
-                .iter()
-                .flatten()
-                .copied()
-                .chain(rates.1.iter().flatten().map(|r| r * passes_face_gear))
-                .fold(0.0, f64::max);
-            let remaining = target - done;
-            let step = if options.update_geometry && update_stopped.is_none() && max_rate > 0.0 {
-                (options.stage_threshold / max_rate).min(remaining)
-            } else {
-                remaining
-            };
-            // Avoid a sliver stage from rounding just below the target.
-            let step = if remaining - step < 1e-9 * target {
-                remaining
-            } else {
-                step
-            };
-            map.pinion.add_scaled(&rates.0, step);
-            map.face_gear.add_scaled(&rates.1, step * passes_face_gear);
-            done += step;
-            stages += 1;
-            progress(done, stages);
         }
-        let tca = run_tca_with_deviation(drive, &options.tca, &map);
-        let transmission_error = worn_te(drive, &options.tca, &map, &new_tca);
-        let report = contact.report(&map, stages, target)?;
-        snapshots.push(WearSnapshot {
-            cycles: target,
-            map: map.clone(),
-            tca,
-            transmission_error,
-            stages,
-            report,
-        });
+        let max_rate = rates
+            .0
+            .iter()
+            .flatten()
+            .copied()
+            .chain(rates.1.iter().flatten().map(|r| r * passes_face_gear))
+            .fold(0.0, f64::max);
+        let remaining = last - done;
+        let step = if options.update_geometry && update_stopped.is_none() && max_rate > 0.0 {
+            (options.stage_threshold / max_rate).min(remaining)
+        } else {
+            remaining
+        };
+        // Avoid a sliver stage from rounding just below the last cycles.
+        let step = if remaining - step < 1e-9 * last {
+            remaining
+        } else {
+            step
+        };
+        let end = done + step;
+        while let Some(target) = pending.next_if(|&t| t <= end || step == remaining) {
+            let mut at = map.clone();
+            at.pinion.add_scaled(&rates.0, target - done);
+            at.face_gear
+                .add_scaled(&rates.1, (target - done) * passes_face_gear);
+            let tca = run_tca_with_deviation(drive, &options.tca, &at);
+            let transmission_error = worn_te(drive, &options.tca, &at, &new_tca);
+            let report = contact.report(&at, stages + 1, target)?;
+            snapshots.push(WearSnapshot {
+                cycles: target,
+                map: at,
+                tca,
+                transmission_error,
+                stages: stages + 1,
+                report,
+            });
+        }
+        map.pinion.add_scaled(&rates.0, step);
+        map.face_gear.add_scaled(&rates.1, step * passes_face_gear);
+        done = end;
+        stages += 1;
+        progress(done, stages);
     }
     Ok(WearResult {
         options: options.clone(),
