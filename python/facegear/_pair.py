@@ -318,7 +318,9 @@ class Pair:
         """USTE and the 6-DOF dynamic response, new against worn (``facegear
         dynamics``): ``worn_cycles`` (list), ``torque_nm`` (list), ``seconds``,
         ``transient_seconds``, ``steps_per_mesh``, ``integrator`` ("rk4", "dopri5"),
-        ``section_revolutions``, ``section_transient_revolutions``."""
+        ``section_revolutions``, ``section_transient_revolutions``,
+        ``stiffness_source`` ("ltca", the default, "penalty-fe", "iso6336",
+        "pair-file"), ``wear_excitation`` ("loaded-te", "deviation")."""
         self._need("face_gear", "dynamics")
         return self.run(["dynamics"], options)
 

@@ -109,6 +109,14 @@ def test_spur_sdof(cli, tmp_path):
          ["dynamics", "--worn-cycles", "0", "--seconds", "0.01", "--transient-seconds", "0.005",
           "--steps-per-mesh", "50", "--section-revolutions", "4",
           "--section-transient-revolutions", "0"]),
+        ("dynamics", dict(worn_cycles=[0], seconds=0.01, transient_seconds=0.005,
+                          steps_per_mesh=50, section_revolutions=4,
+                          section_transient_revolutions=0, stiffness_source="iso6336",
+                          wear_excitation="deviation"),
+         ["dynamics", "--worn-cycles", "0", "--seconds", "0.01", "--transient-seconds", "0.005",
+          "--steps-per-mesh", "50", "--section-revolutions", "4",
+          "--section-transient-revolutions", "0", "--stiffness-source", "iso6336",
+          "--wear-excitation", "deviation"]),
     ],
 )
 def test_face_gear_loaded_stages(cli, tmp_path, stage, kw, args):

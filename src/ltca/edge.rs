@@ -21,12 +21,20 @@
 //! the end (the indentation of an elastic body by a flat punch's corner, Johnson,
 //! *Contact Mechanics*, 1985, sec. 5.2: $p \propto r^{-1/2}$ at the edge), so the
 //! largest pressure of a cell there grows as the grid is refined and is no result:
-//! it is reported apart from the largest pressure inside the flank, which converges,
-//! with the load of the edge points as the measure of how much of the contact the edge
-//! carries. A load at an edge says the flank wants relief (tip relief, crowning, end
+//! it is reported apart from the largest pressure inside the flank (farther than
+//! [`INTERIOR_EXCLUSION`] Hertz semi-axes from every edge), with the load of the edge
+//! points as the measure of how much of the contact the edge carries. A load at an edge says the flank wants relief (tip relief, crowning, end
 //! relief) or that the misalignment has walked the pattern off the flank.
 
 use std::collections::HashSet;
+
+/// The largest pressure "inside the flank" leaves out the points nearer an edge than
+/// this fraction of the path's largest Hertz semi-axis $b$ (along the profile and
+/// across the face width; at least one cell). One cell is not enough: with $p \propto
+/// r^{-1/2}$ the cell next to the edge grows with the grid too (default pair, grids
+/// 21x31 to 45x81: the peak one cell in grew from 847 to 1248 MPa while the edge cell
+/// grew from 1878 to 3244 MPa and $k_m$ stayed within 0.4 %).
+pub const INTERIOR_EXCLUSION: f64 = 0.5;
 
 use super::grid::{GridPoint, PositionGrid};
 
@@ -156,6 +164,36 @@ impl<'g> EdgeLattice<'g> {
         (row - self.grid.bands[b].column_centre[col]).abs() <= self.half_rows
     }
 
+    /// Whether the lattice cell `(col, row)` of band `b` lies inside the band but off
+    /// the flanks (off the face width or the pinion's profile, or with no face-gear
+    /// flank opposite); `None` outside the band.
+    fn off_flank(&self, b: usize, col: i64, row: i32) -> Option<bool> {
+        if col < 0 || col >= self.columns as i64 {
+            return Some(true);
+        }
+        let col = col as usize;
+        if !self.in_band(b, col, row) {
+            return None;
+        }
+        let on_profile = self.grid.bands[b].row_params.iter().any(|r| r.0 == row);
+        Some(!on_profile || !self.valid.contains(&(b, col, row)))
+    }
+
+    /// Whether a cell off the flanks lies within `reach` = (columns, rows) cells of `p`
+    /// along its column or its row ([`INTERIOR_EXCLUSION`]).
+    pub(crate) fn near_edge(&self, p: &GridPoint, reach: (usize, i32)) -> bool {
+        let along = |steps: i64, dc: i64, dr: i32| {
+            (1..=steps).any(|s| {
+                [-1i64, 1].iter().any(|&sign| {
+                    let col = p.col as i64 + sign * s * dc;
+                    let row = p.row + (sign * s) as i32 * dr;
+                    self.off_flank(p.band, col, row) == Some(true)
+                })
+            })
+        };
+        along(reach.0 as i64, 1, 0) || along(i64::from(reach.1), 0, 1)
+    }
+
     /// The flank edges beside point `p` (see the module doc).
     pub(crate) fn edges_of(&self, p: &GridPoint) -> EdgeSet {
         let mut edges = EdgeSet::default();
@@ -261,13 +299,30 @@ mod tests {
     }
 
     #[test]
+    fn near_edge_looks_as_far_as_its_reach() {
+        let g = grid(&[]);
+        let lattice = EdgeLattice::new(&g, |_| true, 5, 2, true);
+        // Column 2 is two cells from either end of the face width; rows stay inside
+        // the band (half width 2) and on the profile (rows -3..=3).
+        assert!(!lattice.near_edge(&point(0, 2, 0), (2, 2)));
+        assert!(lattice.near_edge(&point(0, 2, 0), (3, 1)));
+        assert!(lattice.near_edge(&point(0, 1, 0), (2, 1)));
+        // A missing face-gear point two rows up is reached by a row reach of 2 only.
+        let g = grid(&[(2, 2)]);
+        let lattice = EdgeLattice::new(&g, |_| true, 5, 2, true);
+        assert!(!lattice.near_edge(&point(0, 2, 0), (1, 1)));
+        assert!(lattice.near_edge(&point(0, 2, 0), (1, 2)));
+    }
+
+    #[test]
     fn missing_face_gear_points_and_profile_ends_are_classed_by_side() {
         // Column 3 faces no face-gear flank at row 1 (a face-gear end across the
         // width); column 1 has none above row 0 (the face gear's fillet limit when a
         // larger row is nearer the pinion's tip).
         let g = grid(&[(3, 1), (1, 1), (1, 2)]);
         let up = EdgeLattice::new(&g, |_| true, 5, 2, true);
-        assert_eq!(up.edges_of(&point(0, 2, 1)).names(), "outer_end");
+        // Both neighbours of (2, 1) across the width face no flank.
+        assert_eq!(up.edges_of(&point(0, 2, 1)).names(), "inner_end+outer_end");
         assert_eq!(up.edges_of(&point(0, 4, 1)).names(), "inner_end+outer_end");
         assert_eq!(
             up.edges_of(&point(0, 1, 0)).names(),

@@ -111,6 +111,18 @@ pub struct GridSpacing {
     pub d_eta: f64,
     /// First column centre (pinion axial coordinate, mm).
     pub u_first: f64,
+    /// The path's largest Hertz semi-axis $b$ (mm).
+    pub hertz_b: f64,
+}
+
+impl GridSpacing {
+    /// The cells (across, along) within [`super::edge::INTERIOR_EXCLUSION`] $b$ of a
+    /// point, at least one each way.
+    pub fn interior_reach(&self) -> (usize, i32) {
+        let d = super::edge::INTERIOR_EXCLUSION * self.hertz_b;
+        let cells = |h: f64| ((d / h).ceil() as i64).max(1);
+        (cells(self.d_xi) as usize, cells(self.d_eta) as i32)
+    }
 }
 
 /// The pinion flank faces of one tooth in the parameter plane.

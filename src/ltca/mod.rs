@@ -30,7 +30,7 @@ pub mod path;
 pub mod result;
 pub mod wear_life;
 
-pub use edge::{EdgeSet, FlankEdge};
+pub use edge::{EdgeSet, FlankEdge, INTERIOR_EXCLUSION};
 pub use error::LtcaError;
 pub use life::{LoadedLife, LoadedLifeSettings, run_loaded_wear};
 pub use model::LtcaModel;

@@ -236,6 +236,7 @@ impl<'a> LtcaModel<'a> {
                 self.spacing.half_rows,
                 self.tip_is_up(),
             );
+            let reach = self.spacing.interior_reach();
             let points = subset
                 .iter()
                 .zip(&sol.forces)
@@ -260,6 +261,7 @@ impl<'a> LtcaModel<'a> {
                         } else {
                             EdgeSet::default()
                         },
+                        interior: !lattice.near_edge(p, reach),
                     }
                 })
                 .collect();
@@ -365,6 +367,7 @@ fn grid_spacing(
         d_xi,
         d_eta: band / f64::from(half_rows),
         u_first: u0 + d_xi / 2.0,
+        hertz_b: b_max,
     })
 }
 
@@ -610,9 +613,10 @@ fn summarize(
         if p.force > 0.0 {
             s.contact_area += grid.points[p.index].area;
             s.max_pressure = s.max_pressure.max(p.pressure);
-            if p.edges.is_empty() {
+            if p.interior {
                 s.interior_max_pressure = s.interior_max_pressure.max(p.pressure);
-            } else {
+            }
+            if !p.edges.is_empty() {
                 s.edges = s.edges.union(p.edges);
                 s.edge_force += p.force;
             }

@@ -27,6 +27,9 @@ pub struct LoadedPoint {
     pub point: Point3<f64>,
     /// The flank edges beside the point (empty inside the flanks; [`super::edge`]).
     pub edges: EdgeSet,
+    /// Whether the point lies farther than [`super::edge::INTERIOR_EXCLUSION`] Hertz
+    /// semi-axes from every edge (its pressure counts for the interior peak).
+    pub interior: bool,
 }
 
 /// The load carried by one tooth pair.
@@ -39,8 +42,9 @@ pub struct PairShare {
     pub force: f64,
     pub contact_area: f64,
     pub max_pressure: f64,
-    /// The largest pressure of the loaded points away from the flank edges (MPa): the
-    /// converged figure where `max_pressure` sits at an edge ([`super::edge`]).
+    /// The largest pressure of the loaded points away from the flank edges (MPa,
+    /// farther than [`super::edge::INTERIOR_EXCLUSION`] $b$): the figure to read where
+    /// `max_pressure` sits at an edge ([`super::edge`]).
     pub interior_max_pressure: f64,
     /// The flank edges the loaded contact reaches and the force of the loaded points
     /// beside them (N, within a cell of an edge).
