@@ -18,7 +18,7 @@ mod common;
 use common::seed_drive as drive;
 use facegear::geometry::FaceGearDrive;
 use facegear::geometry::deviation::NewFlanks;
-use facegear::ltca::{FlankEdge, INTERIOR_EXCLUSION, LoadedCycle, LtcaModel, LtcaOptions};
+use facegear::ltca::{FlankEdge, LoadedCycle, LtcaModel, LtcaOptions};
 use facegear::mesh::{MemberMesh, MeshDensity, MeshOptions, mesh_face_gear, mesh_pinion};
 use facegear::tca::placement::Misalignment;
 use facegear::tca::{TcaOptions, run_tca};
@@ -101,7 +101,7 @@ fn the_loaded_contact_reaches_the_end_the_tca_moves_toward() {
         let inner = edge_share(&c, FlankEdge::InnerEnd);
         let outer = edge_share(&c, FlankEdge::OuterEnd);
         eprintln!("dq {dq:+}: TCA radius {r:.2} mm, inner end {inner:.4}, outer end {outer:.4}");
-        let ((near, near0), (far, far0)) = if r > r0 {
+        let ((near, near0), (far, _)) = if r > r0 {
             ((outer, outer0), (inner, inner0))
         } else {
             ((inner, inner0), (outer, outer0))
@@ -138,7 +138,7 @@ fn the_loaded_contact_reaches_the_end_the_tca_moves_toward() {
 }
 
 /// The aligned drive on the contact grid (31 x 41) and on a finer one (45 x 81): the
-/// largest pressure farther than [`INTERIOR_EXCLUSION`] Hertz semi-axes from every
+/// largest pressure farther than `facegear::ltca::INTERIOR_EXCLUSION` Hertz semi-axes from every
 /// edge stays within 1 %, and so does $k_m$, while the largest pressure at an edge
 /// grows by about $\sqrt 2$ (a flank that ends under load: $p \propto r^{-1/2}$ at
 /// the end, Johnson 1985 sec. 5.2, so the mean pressure of the last cell grows as
