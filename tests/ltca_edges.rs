@@ -15,29 +15,13 @@
 //! the flank converges while the largest pressure at the edge does not.
 
 mod common;
-use common::seed_drive as drive;
+use common::{run_density_meshes, seed_drive as drive};
 use facegear::geometry::FaceGearDrive;
 use facegear::geometry::deviation::NewFlanks;
 use facegear::ltca::{FlankEdge, LoadedCycle, LtcaModel, LtcaOptions};
-use facegear::mesh::{MemberMesh, MeshDensity, MeshOptions, mesh_face_gear, mesh_pinion};
+use facegear::mesh::MemberMesh;
 use facegear::tca::placement::Misalignment;
 use facegear::tca::{TcaOptions, run_tca};
-
-fn meshes(drive: &FaceGearDrive) -> (MemberMesh, MemberMesh) {
-    let mo = MeshOptions {
-        teeth: 3,
-        density: MeshDensity {
-            width: 12,
-            height: 21,
-            thickness: 3,
-        },
-        ..Default::default()
-    };
-    (
-        mesh_pinion(drive, &mo, &NewFlanks).unwrap(),
-        mesh_face_gear(drive, &mo, &NewFlanks).unwrap(),
-    )
-}
 
 /// The TCA's mean contact radius (mm) and the LTCA cycle at 200 N m with the face
 /// gear shifted by `dq` (mm) toward the pinion.
@@ -90,7 +74,7 @@ fn edge_share(c: &LoadedCycle, edge: FlankEdge) -> f64 {
 #[test]
 fn the_loaded_contact_reaches_the_end_the_tca_moves_toward() {
     let drive = drive();
-    let m = meshes(&drive);
+    let m = run_density_meshes(&drive, 3);
     let grid = LtcaOptions::default().grid;
     let (r0, aligned) = shifted(&drive, &m, 0.0, grid);
     let inner0 = edge_share(&aligned, FlankEdge::InnerEnd);
@@ -148,7 +132,7 @@ fn the_loaded_contact_reaches_the_end_the_tca_moves_toward() {
 #[test]
 fn the_interior_peak_converges_where_the_edge_peak_grows() {
     let drive = drive();
-    let m = meshes(&drive);
+    let m = run_density_meshes(&drive, 3);
     let peaks = |grid| {
         let (_, c) = shifted(&drive, &m, 0.0, grid);
         let km = c

@@ -4,7 +4,7 @@
 //! the same meshes, and the seed's qualitative wear law over the whole life.
 
 mod common;
-use common::seed_drive as drive;
+use common::{run_density_meshes as meshes, seed_drive as drive};
 use facegear::fe::ElementKind;
 use facegear::gear_data::GearPair;
 use facegear::geometry::FaceGearDrive;
@@ -13,29 +13,13 @@ use facegear::ltca::{
     BodyModel, LoadedLifeSettings, LocalModel, LtcaError, LtcaModel, LtcaOptions, PairSelection,
     run_loaded_wear,
 };
-use facegear::mesh::{MemberMesh, MeshDensity, MeshOptions, mesh_face_gear, mesh_pinion};
+use facegear::mesh::{MeshDensity, MeshOptions, mesh_face_gear, mesh_pinion};
 use facegear::stiffness::{
     ContactModel, ContactOptions, GapGeometry, LocalCompliance, StiffnessOptions,
     mesh_stiffness_curve,
 };
 use facegear::tca::{TcaOptions, TcaResult, run_tca};
 use facegear::wear::WearOptions;
-
-fn meshes(drive: &FaceGearDrive, teeth: usize) -> (MemberMesh, MemberMesh) {
-    let mo = MeshOptions {
-        teeth,
-        density: MeshDensity {
-            width: 12,
-            height: 21,
-            thickness: 3,
-        },
-        ..Default::default()
-    };
-    (
-        mesh_pinion(drive, &mo, &NewFlanks).unwrap(),
-        mesh_face_gear(drive, &mo, &NewFlanks).unwrap(),
-    )
-}
 
 /// Centre, principal directions and semi-axes from the force-weighted second moments
 /// of the loaded cells: for the Hertz pressure $p_0\sqrt{1 - x^2/a^2 - y^2/b^2}$,

@@ -31,3 +31,26 @@ pub fn bin() -> Command {
 pub fn facegear(args: &[&str]) -> Output {
     bin().args(args).output().expect("the facegear binary runs")
 }
+
+/// Both members of `drive`'s new flanks with `teeth` teeth of 12 x 21 x 3 elements (the
+/// `run` density).
+pub fn run_density_meshes(
+    drive: &FaceGearDrive,
+    teeth: usize,
+) -> (facegear::mesh::MemberMesh, facegear::mesh::MemberMesh) {
+    use facegear::geometry::deviation::NewFlanks;
+    use facegear::mesh::{MeshDensity, MeshOptions, mesh_face_gear, mesh_pinion};
+    let mo = MeshOptions {
+        teeth,
+        density: MeshDensity {
+            width: 12,
+            height: 21,
+            thickness: 3,
+        },
+        ..Default::default()
+    };
+    (
+        mesh_pinion(drive, &mo, &NewFlanks).unwrap(),
+        mesh_face_gear(drive, &mo, &NewFlanks).unwrap(),
+    )
+}
