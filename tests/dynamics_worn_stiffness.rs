@@ -67,8 +67,9 @@ fn each_state_gets_the_ltca_stiffness_of_its_flanks() {
     assert_eq!(s["mesh_stiffness_source"].as_str(), Some("ltca"));
     let k0 = list(&s, "mesh_stiffness_k0_n_per_mm");
     let amp = list(&s, "mesh_stiffness_amplitude_rel");
-    let mut expected = Vec::new();
-    for (cycles, state) in [("15e7", ""), ("5e7", "worn_"), ("15e7", "worn_")] {
+    // One `ltca` run a worn count: the 15e7 run gives the new state too.
+    let mut ltca = std::collections::HashMap::new();
+    for cycles in ["5e7", "15e7"] {
         let l = tmp.path().join(format!("ltca-{cycles}"));
         let o = facegear(&[
             "ltca",
@@ -78,12 +79,18 @@ fn each_state_gets_the_ltca_stiffness_of_its_flanks() {
             l.to_str().unwrap(),
         ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let ls = summary(&l);
-        expected.push((
-            num(&ls, &format!("{state}km_mean_n_per_m")) * 1e-3,
-            num(&ls, &format!("{state}km_amplitude_rel")),
-        ));
+        ltca.insert(cycles, summary(&l));
     }
+    let expected: Vec<(f64, f64)> = [("15e7", ""), ("5e7", "worn_"), ("15e7", "worn_")]
+        .iter()
+        .map(|(cycles, state)| {
+            let ls = &ltca[cycles];
+            (
+                num(ls, &format!("{state}km_mean_n_per_m")) * 1e-3,
+                num(ls, &format!("{state}km_amplitude_rel")),
+            )
+        })
+        .collect();
     for (i, (km, a)) in expected.iter().enumerate() {
         eprintln!(
             "state {i}: k0 {:.6e} N/mm (ltca {km:.6e}), amplitude {:.6} (ltca {a:.6})",

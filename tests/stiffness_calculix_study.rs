@@ -15,6 +15,9 @@
 //! - `calculix_comparison_matches_the_committed_reference` (`#[ignore]`, in `.ci/run`):
 //!   8x14x2 and 9x13x2, native and ccx within 2 % (the issue's bound; measured 0.03 %),
 //!   each value within 0.5 % of `tests/reference/stiffness_calculix.json`.
+//! - `worn_flanks_deck_matches_calculix` (`#[ignore]`, in `.ci/run`): the same
+//!   comparison through `facegear stiffness --compare-ccx --worn-cycles 5e7`, new and
+//!   worn decks, within 0.5 %.
 //! - `calculix_density_study` (`#[ignore]`, by hand, 31 min of ccx): all the
 //!   densities of the JSON, which it writes with `FACEGEAR_WRITE_REFERENCE=1`
 //!   (`cargo test --release --test stiffness_calculix_study -- --ignored
@@ -240,6 +243,53 @@ fn calculix_comparison_matches_the_committed_reference() {
         );
         check_against_reference(i, &row, true);
     }
+}
+
+/// The worn flanks' deck (issue 30 item 2): `facegear stiffness --compare-ccx
+/// --worn-cycles 5e7` at 8x14x2 solves position 0 of the new and of the worn meshes
+/// (after the loaded wear life) in CalculiX and natively on the same model; k_m and
+/// the loaded rotation agree within 0.5 % for both (measured at 12x21x3 after 15e7
+/// cycles: 0.046 % new, 0.062 % worn).
+#[test]
+#[ignore = "runs CalculiX (ccx)"]
+fn worn_flanks_deck_matches_calculix() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("stiffness");
+    let o = Command::new(env!("CARGO_BIN_EXE_facegear"))
+        .args([
+            "stiffness",
+            "--compare-ccx",
+            "--worn-cycles",
+            "5e7",
+            "--density",
+            "8x14x2",
+            "--teeth",
+            "3",
+            "--positions",
+            "2",
+            "--fourier-order",
+            "0",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for prefix in ["", "worn_"] {
+        for key in ["km_rel_diff_vs_ccx", "rotation_rel_diff_vs_ccx"] {
+            let v = s[format!("{prefix}{key}")].as_f64().unwrap();
+            eprintln!("{prefix}{key} = {v:.2e}");
+            assert!(v < 5e-3, "{prefix}{key} = {v}");
+        }
+    }
+    // The worn deck is another model: its k_m is not the new one's.
+    let (new, worn) = (
+        s["ccx_km_n_per_m"].as_f64().unwrap(),
+        s["worn_ccx_km_n_per_m"].as_f64().unwrap(),
+    );
+    assert!((new - worn).abs() > 1e-3 * new, "{new} vs {worn}");
 }
 
 #[test]

@@ -108,6 +108,8 @@ pub struct FaceGearStiffness {
     pub new: CurveRun,
     pub worn: Option<CurveRun>,
     pub ccx: Option<CcxComparison>,
+    /// The same comparison on the worn flanks' meshes (the deck of the worn teeth).
+    pub worn_ccx: Option<CcxComparison>,
     pub peak_memory_mb: f64,
 }
 
@@ -432,19 +434,22 @@ impl FaceGearStiffness {
             wear,
             "stiffness",
             progress,
-            |tca, deviation, label, worn, progress| {
+            |tca, deviation, label, _worn, progress| {
                 run_curve(
                     drive,
                     tca,
                     settings,
                     deviation,
                     label,
-                    settings.compare_ccx && !worn,
+                    settings.compare_ccx,
                     progress,
                 )
             },
         )?;
-        let worn = worn.map(|(run, _)| run);
+        let (worn, worn_ccx) = match worn {
+            Some((run, ccx)) => (Some(run), ccx),
+            None => (None, None),
+        };
         let peak_memory_mb =
             (worn.iter().chain([&new])).fold(peak_memory_mb(), |m, r| m.max(r.memory.max_mb()));
         Ok(Self {
@@ -453,6 +458,7 @@ impl FaceGearStiffness {
             new,
             worn,
             ccx,
+            worn_ccx,
             peak_memory_mb,
         })
     }

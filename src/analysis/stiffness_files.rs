@@ -17,7 +17,8 @@
 //! `equations`, `factorizations` (of both members: 2 unless a released member was
 //! needed again), `compliance_nodes` (flank nodes condensed, both members),
 //! the same `worn_*` keys for the worn flanks, and with `--compare-ccx`
-//! `ccx_km_n_per_m`, `ccx_seconds`, `km_rel_diff_vs_ccx`, `rotation_rel_diff_vs_ccx`).
+//! `ccx_km_n_per_m`, `ccx_seconds`, `km_rel_diff_vs_ccx`, `rotation_rel_diff_vs_ccx`,
+//! and the same with `worn_` for the worn flanks' deck).
 //!
 //! With `--compare-ccx` position 0 is also solved by CalculiX from the deck of the
 //! same meshes (in a temporary folder), and natively on the same model: the faceted
@@ -108,16 +109,17 @@ impl FaceGearStiffness {
             s.set_f64("worn_cycles", o.worn_cycles)?;
             Self::curve_keys(&mut s, "worn_", w)?;
         }
-        if let Some(c) = &self.ccx {
-            s.set_f64("ccx_km_n_per_m", c.km_ccx * 1e3)?;
-            s.set_f64("ccx_native_km_n_per_m", c.km_native * 1e3)?;
-            s.set_f64("ccx_seconds", c.seconds)?;
+        for (prefix, ccx) in [("", &self.ccx), ("worn_", &self.worn_ccx)] {
+            let Some(c) = ccx else { continue };
+            s.set_f64(format!("{prefix}ccx_km_n_per_m"), c.km_ccx * 1e3)?;
+            s.set_f64(format!("{prefix}ccx_native_km_n_per_m"), c.km_native * 1e3)?;
+            s.set_f64(format!("{prefix}ccx_seconds"), c.seconds)?;
             s.set_f64(
-                "km_rel_diff_vs_ccx",
+                format!("{prefix}km_rel_diff_vs_ccx"),
                 (c.km_native - c.km_ccx).abs() / c.km_ccx,
             )?;
             s.set_f64(
-                "rotation_rel_diff_vs_ccx",
+                format!("{prefix}rotation_rel_diff_vs_ccx"),
                 (c.theta_native - c.theta_ccx).abs() / c.theta_ccx,
             )?;
         }
