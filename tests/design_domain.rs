@@ -267,24 +267,17 @@ fn geometry_is_grid_independent_on_the_default_pair() {
 
 // ------------------------------------------------------------ the design sweep
 
-/// SplitMix64 (Steele, Lea, Flood 2014): a seeded generator for reproducible draws.
-struct SplitMix64(u64);
+/// Reproducible draws from the library's SplitMix64 ([`facegear::math::SplitMix64`]).
+struct Draws(facegear::math::SplitMix64);
 
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
+impl Draws {
     /// Uniform in [a, b).
     fn uniform(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+        a + (b - a) * self.0.next_f64()
     }
     /// Uniform integer in [a, b].
     fn int(&mut self, a: u32, b: u32) -> u32 {
-        a + (self.next_u64() % u64::from(b - a + 1)) as u32
+        a + self.0.below((b - a + 1) as usize) as u32
     }
 }
 
@@ -312,7 +305,7 @@ fn is_refusal(e: &Error) -> bool {
 }
 
 /// Draws design `i` of the sweep: the pair, with radii placed around its own limits.
-fn design(rng: &mut SplitMix64) -> GearPair {
+fn design(rng: &mut Draws) -> GearPair {
     let mut p = GearPair::default_pair().unwrap();
     p.name = "sweep".into();
     p.pair.pressure_angle_deg = (rng.uniform(17.5, 30.0) * 10.0).round() / 10.0;
@@ -445,7 +438,7 @@ fn run_design(p: &GearPair, density: GridDensity) -> Result<Outcome, String> {
 }
 
 fn sweep(count: usize, density: GridDensity) {
-    let mut rng = SplitMix64(0x16_face_9ea7);
+    let mut rng = Draws(facegear::math::SplitMix64::new(0x16_face_9ea7));
     let (mut pass, mut refused) = (0, 0);
     let mut failed = Vec::new();
     // `DESIGN_DOMAIN_ONLY=113,264` runs only those designs (to reproduce one).
@@ -689,7 +682,7 @@ fn mesh_and_stiffness(p: &GearPair) -> Result<MeshStiffness, String> {
 
 /// The first `count` designs of the sweep that pass `geometry` and the aligned TCA.
 fn passing_designs(count: usize) -> Vec<(usize, GearPair)> {
-    let mut rng = SplitMix64(0x16_face_9ea7);
+    let mut rng = Draws(facegear::math::SplitMix64::new(0x16_face_9ea7));
     let mut out = Vec::new();
     for i in 0..SWEEP_DESIGNS {
         let p = design(&mut rng);

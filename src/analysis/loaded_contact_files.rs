@@ -20,10 +20,9 @@ use crate::io::csv_table::{CsvCell, CsvTable};
 use crate::io::heatmap::plot_cell_map_png;
 use crate::io::summary::Summary;
 use crate::ltca::LoadedCycle;
-use std::f64::consts::PI;
 use std::path::Path;
 
-const ARCSEC_PER_RAD: f64 = 180.0 / PI * 3600.0;
+use crate::math::ARCSEC_PER_RAD;
 
 impl FaceGearLoadedContact {
     /// The summary keys and the two tables (`ltca.csv`, `ltca_points.csv`).

@@ -17,7 +17,7 @@ use crate::tca::{TcaOptions, run_tca};
 use std::f64::consts::PI;
 use std::path::Path;
 
-const ARCSEC_PER_RAD: f64 = 180.0 / PI * 3600.0;
+use crate::math::ARCSEC_PER_RAD;
 
 /// The TCA of a drive with the data for its files.
 #[derive(Debug, Clone)]

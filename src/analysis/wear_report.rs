@@ -19,11 +19,10 @@ use crate::io::summary::Summary;
 use crate::tca::TcaOptions;
 use crate::wear::archard::{EllipseSample, ellipse_samples};
 use crate::wear::{WearOptions, WearResult};
-use std::f64::consts::PI;
 use std::path::Path;
 
 const UM: f64 = 1e3;
-const ARCSEC_PER_RAD: f64 = 180.0 / PI * 3600.0;
+use crate::math::ARCSEC_PER_RAD;
 
 /// Settings of the wear step.
 #[derive(Debug, Clone, PartialEq)]

@@ -15,7 +15,6 @@
 //! and `ltca_pressure_new.png` / `ltca_pressure_worn.png` (the observed pair's pressure
 //! over its flank at positions 0, K/4, K/2 and 3K/4).
 
-use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use super::{create_dir, load_pair};
@@ -23,7 +22,7 @@ use crate::analysis::options::MeshDensity;
 use crate::analysis::{FaceGearAnalysis, LoadedContactOptions};
 use crate::error::Error;
 
-const ARCSEC_PER_RAD: f64 = 180.0 / PI * 3600.0;
+use crate::math::ARCSEC_PER_RAD;
 
 /// Arguments of `ltca`.
 #[derive(Debug, clap::Args)]

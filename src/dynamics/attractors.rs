@@ -56,6 +56,7 @@ use super::bifurcation::{BifurcationPoint, Sweep};
 use super::lyapunov::{SdofOptions, SdofRun, simulate};
 use super::poincare::{Motion, SectionAnalysis, SectionTolerances, classify};
 use super::sdof::{SdofError, SdofParams};
+use crate::math::SplitMix64;
 use nalgebra::Vector2;
 use rayon::prelude::*;
 
@@ -170,31 +171,6 @@ pub enum StartDesign {
     Grid,
     /// A Latin hypercube from this seed.
     LatinHypercube { seed: u64 },
-}
-
-/// SplitMix64 (Steele, Lea & Flood 2014): a small, portable, seedable generator.
-#[derive(Debug, Clone)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in $[0, 1)$ (53 bits).
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform in $0..n$ ($n \ge 1$; the modulo bias is below $n/2^{64}$).
-    fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
 }
 
 /// `n` starts in `b` (module docs); errors name `starts` or `box`.
