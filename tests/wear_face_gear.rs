@@ -267,7 +267,10 @@ fn staged_run_reports_its_stages_and_ends_on_the_requested_cycles() {
         for (flank_a, flank_b) in [(&a.pinion, &b.pinion), (&a.face_gear, &b.face_gear)] {
             for (ra, rb) in flank_a.depth.iter().zip(&flank_b.depth) {
                 for (x, y) in ra.iter().zip(rb) {
-                    assert!((x - y).abs() <= 1e-9 * scale, "{alone:e} cycles: {x} vs {y}");
+                    assert!(
+                        (x - y).abs() <= 1e-9 * scale,
+                        "{alone:e} cycles: {x} vs {y}"
+                    );
                 }
             }
         }
