@@ -1,7 +1,7 @@
 //! Issue 30: every wear state of the 6-DOF face-gear model receives the mesh stiffness
 //! of its own loaded contact, the same k(t) the `ltca` command reports for that state;
 //! the fit is the discrete Fourier series of the LTCA's samples (checked against its
-//! closed form); other sources are chosen by a typed option, and bad series are
+//! closed form at the samples); other sources are chosen by a typed option, and bad series are
 //! refused before any work, naming the field, with nothing written.
 
 mod common;
@@ -108,24 +108,20 @@ fn each_state_gets_the_ltca_stiffness_of_its_flanks() {
         );
     }
     assert!((k0[2] - k0[0]).abs() > 1e-3 * k0[0] && (amp[2] - amp[0]).abs() > 1e-2);
+    for (i, state) in ["new", "worn_5e7_cycles", "worn_1.5e8_cycles"]
+        .iter()
+        .enumerate()
+    {
+        check_fourier_fit(&d, &s, state, i);
+    }
 }
 
 /// The series the model integrates against its samples: with $K$ even and $J = K/2 - 1$
 /// harmonics, the discrete Fourier series leaves out only the Nyquist term, so at the
 /// samples $k_j - k(t_j) = c(-1)^j$ with $c = \frac{1}{K}\sum_j (-1)^j k_j$ (the
 /// discrete orthogonality of the harmonics; an odd $K$ is interpolated exactly, $c =
-/// 0$). Checked on the new and the worn state's samples of `dynamics_mesh_stiffness.csv`.
-#[test]
-fn the_fourier_series_reproduces_the_samples_but_the_nyquist_term() {
-    let tmp = tempfile::tempdir().unwrap();
-    let d = tmp.path().join("dynamics");
-    let out = dynamics(&d, &["--worn-cycles", "0,5e7"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let s = summary(&d);
+/// 0$). Checked on state `index` (`state` as `dynamics_mesh_stiffness.csv` names it).
+fn check_fourier_fit(d: &Path, s: &Value, state: &str, index: usize) {
     let text = std::fs::read_to_string(d.join("dynamics_mesh_stiffness.csv")).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -137,34 +133,32 @@ fn the_fourier_series_reproduces_the_samples_but_the_nyquist_term() {
     );
     let rows: Vec<Vec<String>> = lines
         .map(|l| l.split(',').map(str::to_string).collect())
+        .filter(|r: &Vec<String>| r[c_state] == state)
         .collect();
-    for (state, label) in [("new", "new"), ("worn_5e7_cycles", "worn_5e7_cycles")] {
-        let mine: Vec<&Vec<String>> = rows.iter().filter(|r| r[c_state] == state).collect();
-        let k: Vec<f64> = mine.iter().map(|r| r[c_sample].parse().unwrap()).collect();
-        let series: Vec<f64> = mine.iter().map(|r| r[c_series].parse().unwrap()).collect();
-        let n = k.len();
-        assert!(n >= 8, "{state}: {n} samples");
-        let order = list(&s, &format!("mesh_stiffness_cos_n_per_mm_{label}")).len();
-        assert_eq!(order, ((n - 1) / 2).min(15));
-        let alt = |j: usize| if j.is_multiple_of(2) { 1.0 } else { -1.0 };
-        let c = if n.is_multiple_of(2) && order == n / 2 - 1 {
-            (0..n).map(|j| alt(j) * k[j]).sum::<f64>() / n as f64
-        } else {
-            0.0
-        };
-        let scale = k.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        for j in 0..n {
-            let r = k[j] - series[j];
-            assert!(
-                (r - c * alt(j)).abs() <= 1e-9 * scale,
-                "{state} sample {j}: residual {r} against {}",
-                c * alt(j)
-            );
-        }
-        let mean = k.iter().sum::<f64>() / n as f64;
-        let k0 = list(&s, "mesh_stiffness_k0_n_per_mm")[if state == "new" { 0 } else { 1 }];
-        assert!((k0 - mean).abs() <= 1e-12 * mean);
+    let k: Vec<f64> = rows.iter().map(|r| r[c_sample].parse().unwrap()).collect();
+    let series: Vec<f64> = rows.iter().map(|r| r[c_series].parse().unwrap()).collect();
+    let n = k.len();
+    assert!(n >= 8, "{state}: {n} samples");
+    let order = list(s, &format!("mesh_stiffness_cos_n_per_mm_{state}")).len();
+    assert_eq!(order, ((n - 1) / 2).min(15));
+    let alt = |j: usize| if j.is_multiple_of(2) { 1.0 } else { -1.0 };
+    let c = if n.is_multiple_of(2) && order == n / 2 - 1 {
+        (0..n).map(|j| alt(j) * k[j]).sum::<f64>() / n as f64
+    } else {
+        0.0
+    };
+    let scale = k.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for j in 0..n {
+        let r = k[j] - series[j];
+        assert!(
+            (r - c * alt(j)).abs() <= 1e-9 * scale,
+            "{state} sample {j}: residual {r} against {}",
+            c * alt(j)
+        );
     }
+    let mean = k.iter().sum::<f64>() / n as f64;
+    let k0 = list(s, "mesh_stiffness_k0_n_per_mm")[index];
+    assert!((k0 - mean).abs() <= 1e-12 * mean);
 }
 
 /// The other sources: `iso6336` gives every state one series (ISO 6336-1 single
