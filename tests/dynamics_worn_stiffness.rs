@@ -162,8 +162,9 @@ fn check_fourier_fit(d: &Path, s: &Value, state: &str, index: usize) {
 }
 
 /// The other sources: `iso6336` gives every state one series (ISO 6336-1 single
-/// stiffness times the pairs in contact), `pair-file` the pair file's, which also wins
-/// when no source is asked for.
+/// stiffness times the pairs in contact), `penalty-fe` the curve `facegear stiffness`
+/// gives at the `run` density (mean and amplitude to 1e-9), `pair-file` the pair
+/// file's, which also wins when no source is asked for.
 #[test]
 fn a_typed_option_chooses_the_source_and_the_pair_series_wins() {
     let tmp = tempfile::tempdir().unwrap();
@@ -181,6 +182,39 @@ fn a_typed_option_chooses_the_source_and_the_pair_series_wins() {
     assert_eq!(s["mesh_stiffness_source"].as_str(), Some("iso6336"));
     let k0 = list(&s, "mesh_stiffness_k0_n_per_mm");
     assert_eq!(k0[0], k0[1]);
+    // penalty-fe: the curve of `facegear stiffness` at the `run` density.
+    let d = tmp.path().join("fe");
+    let out = dynamics(
+        &d,
+        &["--worn-cycles", "0", "--stiffness-source", "penalty-fe"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let fe = summary(&d);
+    assert_eq!(fe["mesh_stiffness_source"].as_str(), Some("penalty-fe"));
+    let st = tmp.path().join("stiffness");
+    let o = facegear(&[
+        "stiffness",
+        "--density",
+        "12x21x3",
+        "--out",
+        st.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let st = summary(&st);
+    let (km, a) = (
+        num(&st, "km_mean_n_per_m") * 1e-3,
+        num(&st, "km_amplitude_rel"),
+    );
+    let (k, amp) = (
+        list(&fe, "mesh_stiffness_k0_n_per_mm")[0],
+        list(&fe, "mesh_stiffness_amplitude_rel")[0],
+    );
+    assert!((k - km).abs() <= 1e-9 * km, "{k} vs {km}");
+    assert!((amp - a).abs() <= 1e-9 * a, "{amp} vs {a}");
     let pair = tmp.path().join("pair.toml");
     let text = format!(
         "{}\n[dynamics.mesh_stiffness]\nk0_n_per_mm = 5.0e5\ncos_n_per_mm = [4.0e4, 1.0e4]\nsin_n_per_mm = [2.0e4, 0.0]\n",
