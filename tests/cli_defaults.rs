@@ -1,12 +1,14 @@
-//! Issue 31 item 2: the command line's defaults are the library's. Each face-gear
-//! command parsed from a bare command line (clap's default literals) against the
-//! `Default` (or `new`) of the options the library runs with, so that a default
-//! changed on one side only fails here.
+//! Issue 31 item 2: the command line's defaults and limits are the library's. Each
+//! face-gear command parsed from a bare command line (clap's default literals) against
+//! the `Default` (or `new`) of the options the library runs with, so that a default
+//! changed on one side only fails here; and an out-of-range TCA option refused by the
+//! library (`FaceGearAnalysis::tca`) as by the command line, with the same limit,
+//! before any work.
 
 mod common;
 use clap::Parser;
 use facegear::analysis::options::TcaOptions;
-use facegear::analysis::{DynamicsSettings, LoadedContactOptions, WearSettings};
+use facegear::analysis::{DynamicsSettings, FaceGearAnalysis, LoadedContactOptions, WearSettings};
 use facegear::cli::{Cli, Command, IntegratorArg};
 use facegear::dynamics::Integrator;
 
@@ -69,4 +71,43 @@ fn dynamics_defaults_are_the_library_settings() {
     );
     assert_eq!(a.stiffness_source, s.stiffness_source);
     assert_eq!(a.wear_excitation, s.wear_excitation);
+}
+
+#[test]
+fn the_library_refuses_the_tca_options_the_cli_refuses() {
+    let analysis = FaceGearAnalysis::default_pair().unwrap();
+    for (field, options, flag, value, limit) in [
+        (
+            "positions",
+            TcaOptions {
+                positions: 5000,
+                ..Default::default()
+            },
+            "--positions",
+            "5000",
+            "2001",
+        ),
+        (
+            "approach",
+            TcaOptions {
+                approach: 2.0,
+                ..Default::default()
+            },
+            "--approach",
+            "2",
+            "1 mm",
+        ),
+    ] {
+        let clock = std::time::Instant::now();
+        let e = analysis.tca(&options).unwrap_err().to_string();
+        assert!(clock.elapsed().as_secs_f64() < 0.1, "refused after work");
+        assert!(e.contains(field) && e.contains(limit), "{e}");
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("tca");
+        let o = common::facegear(&["tca", flag, value, "--out", out.to_str().unwrap()]);
+        assert!(!o.status.success());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(flag) && err.contains(limit), "{err}");
+        assert!(!out.exists());
+    }
 }

@@ -18,7 +18,7 @@ pub const FALLBACK_MEMORY_GB: f64 = 4.0;
 pub const MAX_MEMORY_GB: f64 = 4096.0;
 
 /// `tca --positions` (and the TCA flags of `wear`, `mesh`): positions along the path.
-pub const MAX_TCA_POSITIONS: usize = 2001;
+pub const MAX_TCA_POSITIONS: usize = crate::tca::path::MAX_POSITIONS;
 /// The analysis API's limits: `stiffness --positions` (as `ltca`), `--fourier-order`,
 /// `--teeth` of the FE meshes (per member), elements per tooth in any direction of
 /// `--density`, `wear --cycles` and `--worn-cycles` (pinion revolutions), `dynamics

@@ -420,19 +420,47 @@ pub fn run_tca_with_deviation(
     trace_path(&tracker, options, &centre, !deviation.is_zero())
 }
 
-/// Rejects fewer than 2 positions and a non-positive approach.
+/// Most positions along the path of one tooth pair (the work and the tables grow with
+/// them; 2001 resolves the path to 1/2000 of its length).
+pub const MAX_POSITIONS: usize = 2001;
+/// Largest elastic approach of the unloaded contact ellipse (mm): an approach beyond a
+/// millimetre is no longer the few-micrometre marking compound it stands for.
+pub const MAX_APPROACH: f64 = 1.0;
+
+/// Rejects positions outside 2..=[`MAX_POSITIONS`], an approach outside
+/// (0, [`MAX_APPROACH`]] and misalignments that are not finite, before any work.
 fn check_options(options: &TcaOptions) -> Result<(), TcaError> {
-    if options.positions < 2 {
+    if !(2..=MAX_POSITIONS).contains(&options.positions) {
         return Err(TcaError::InvalidOption {
             field: "positions",
-            reason: format!("at least 2 positions are needed, got {}", options.positions),
+            reason: format!(
+                "must be between 2 and {MAX_POSITIONS}, got {}",
+                options.positions
+            ),
         });
     }
-    if !(options.approach > 0.0 && options.approach.is_finite()) {
+    if !(options.approach > 0.0 && options.approach <= MAX_APPROACH) {
         return Err(TcaError::InvalidOption {
             field: "approach",
-            reason: format!("must be positive, got {}", options.approach),
+            reason: format!(
+                "must be positive and at most {MAX_APPROACH} mm, got {}",
+                options.approach
+            ),
         });
+    }
+    let m = &options.misalignment;
+    for (field, v) in [
+        ("misalignment.offset", m.offset),
+        ("misalignment.face_gear_axial", m.face_gear_axial),
+        ("misalignment.shaft_angle", m.shaft_angle),
+        ("misalignment.pinion_axial", m.pinion_axial),
+    ] {
+        if !v.is_finite() {
+            return Err(TcaError::InvalidOption {
+                field,
+                reason: format!("must be a finite number, got {v}"),
+            });
+        }
     }
     Ok(())
 }
