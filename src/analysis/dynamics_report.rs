@@ -406,7 +406,13 @@ fn state_inputs(
         let stiffness = match (&series_for_all, &sweep_samples) {
             (Some(st), _) => st.clone(),
             (None, Some(k)) => StateStiffness::from_samples(&k[i], omega)?,
-            (None, None) => unreachable!("the LTCA and FE sources sample every torque"),
+            // The LTCA and FE sources sample every torque; kept as an error, not a panic.
+            (None, None) => {
+                return Err(AnalysisError::Missing {
+                    field: "mesh stiffness samples",
+                    needed_by: "the torque sweep",
+                });
+            }
         };
         inputs.push(StateInput {
             label: format!("{} N m", t * 1e-3),
