@@ -444,13 +444,16 @@ fn worn_excitation(
         return Ok((None, None));
     };
     if let (Some(new), Some(worn)) = (new, worn) {
+        let loaded_te = wear_excitation_of(drive, tca, WearExcitationForm::LoadedTe, new, worn);
+        let deviation = wear_excitation_of(drive, tca, WearExcitationForm::Deviation, new, worn);
         let both = WearExcitationPair {
-            loaded_te: wear_excitation_of(drive, tca, WearExcitationForm::LoadedTe, new, worn)
-                .values,
-            deviation: wear_excitation_of(drive, tca, WearExcitationForm::Deviation, new, worn)
-                .values,
+            loaded_te: loaded_te.values.clone(),
+            deviation: deviation.values.clone(),
         };
-        let chosen = wear_excitation_of(drive, tca, s.wear_excitation, new, worn);
+        let chosen = match s.wear_excitation {
+            WearExcitationForm::LoadedTe => loaded_te,
+            WearExcitationForm::Deviation => deviation,
+        };
         return Ok((Some(chosen), Some(both)));
     }
     let snap = w
