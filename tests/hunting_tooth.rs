@@ -6,6 +6,20 @@ use common::facegear;
 use facegear::assert_near;
 use facegear::excitation::HuntingTooth;
 
+/// Runs `facegear cylindrical hunting --teeth TEETH --rpm RPM --out OUT`.
+fn hunting(teeth: &str, rpm: &str, out: &std::path::Path) -> std::process::Output {
+    facegear(&[
+        "cylindrical",
+        "hunting",
+        "--teeth",
+        teeth,
+        "--rpm",
+        rpm,
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
 /// Seed 000 table 3 as printed: z1, z2, N_ap, f_ap (Hz), c_ht, f_ht (Hz).
 const TABLE_3: [(u32, u32, u32, f64, f64, f64); 5] = [
     (27, 56, 1, 1289.25, 0.018, 0.85),
@@ -71,22 +85,35 @@ fn bad_input_is_rejected_naming_the_field() {
     assert!(e.contains("z1"), "{e}");
     let e = HuntingTooth::new(28, 56, -1.0).unwrap_err().to_string();
     assert!(e.contains("rpm"), "{e}");
+    // The pair files' speed limit holds here too: 1e6 rpm passes, anything above is refused
+    // with a limit that itself passes.
+    assert!(HuntingTooth::new(28, 56, 1e6).is_ok());
+    let e = HuntingTooth::new(28, 56, 1e300).unwrap_err().to_string();
+    assert!(
+        e.contains("at most 1e6 rpm") && e.contains("1.000000e300"),
+        "{e}"
+    );
+}
+
+#[test]
+fn cli_names_the_rpm_option_for_a_speed_above_the_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("h");
+    let o = hunting("28/56", "2e6", &out);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--rpm:") && err.contains("2.000000e6"),
+        "{err}"
+    );
+    assert!(!out.exists());
 }
 
 #[test]
 fn cli_writes_the_summary_keys_of_row_d() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("h");
-    let o = facegear(&[
-        "cylindrical",
-        "hunting",
-        "--teeth",
-        "28/56",
-        "--rpm",
-        "2865",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = hunting("28/56", "2865", &out);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
@@ -102,16 +129,7 @@ fn cli_rejects_malformed_teeth_naming_the_option_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("h");
     for bad in ["28-56", "28/x", "0/56", "28/"] {
-        let o = facegear(&[
-            "cylindrical",
-            "hunting",
-            "--teeth",
-            bad,
-            "--rpm",
-            "2865",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = hunting(bad, "2865", &out);
         assert!(!o.status.success(), "{bad} accepted");
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains("--teeth"), "{bad}: {err}");

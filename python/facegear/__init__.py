@@ -18,9 +18,21 @@ Example::
     print(tca.to_dict()["te_peak_to_peak_arcsec"])
     table = facegear.sweep(pair, [{"de": d} for d in (0.0, 0.05, 0.1)])
     table.write_csv("sweep.csv")
+
+The memory budget is the process's, as ``--max-memory-gb`` is the command's:
+``facegear.set_max_memory_gb(2.0)`` makes every later stage refuse (``OptionError``
+naming ``max_memory_gb``, with the estimate) a model estimated above 2 GB before any
+work; ``facegear.max_memory_gb()`` reads it.
 """
 
-from ._facegear import OptionError, PairError, StageError, __version__
+from ._facegear import (
+    OptionError,
+    PairError,
+    StageError,
+    __version__,
+    max_memory_gb,
+    set_max_memory_gb,
+)
 from ._pair import Pair, Result
 from ._relief import relief_study
 from ._sweep import Sweep, sweep
@@ -33,6 +45,8 @@ __all__ = [
     "StageError",
     "Sweep",
     "__version__",
+    "max_memory_gb",
     "relief_study",
+    "set_max_memory_gb",
     "sweep",
 ]

@@ -11,11 +11,13 @@
 //! `write(folder)` (the report's writers, the command line's files), `arrays()`,
 //! `tables()` and `seconds`. Every computation runs with the interpreter detached
 //! (`Python::detach`), so Python threads run stages in parallel; no stage runs the
-//! command line. [`relief`] holds the robust relief study's units of work
+//! command line. [`budget`] sets the process's memory budget (`set_max_memory_gb`, the
+//! command line's `--max-memory-gb`). [`relief`] holds the robust relief study's units of work
 //! (`ReliefStudy`, prepared once with `designs_at` per misalignment draw,
 //! `relief_designs_at`, one draw on its own, and `robust_relief`, the whole study).
 
 mod bench;
+mod budget;
 mod convert;
 mod errors;
 mod options;
@@ -61,6 +63,8 @@ fn _facegear(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sdof::sdof_stage, m)?)?;
     m.add_function(wrap_pyfunction!(report::tca_loop_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(bench::rust_stage_seconds, m)?)?;
+    m.add_function(wrap_pyfunction!(budget::set_max_memory_gb, m)?)?;
+    m.add_function(wrap_pyfunction!(budget::max_memory_gb, m)?)?;
     m.add_class::<relief::PyReliefStudy>()?;
     m.add_function(wrap_pyfunction!(relief::relief_designs_at, m)?)?;
     m.add_function(wrap_pyfunction!(relief::robust_relief, m)?)?;

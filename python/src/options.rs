@@ -28,8 +28,6 @@ use pyo3::prelude::*;
 
 /// Most TCA positions along the path (the library's).
 const MAX_TCA_POSITIONS: usize = facegear::tca::path::MAX_POSITIONS;
-/// Most samples of a cylindrical stiffness curve or a rotor mesh period.
-const MAX_SAMPLES: usize = 100_000;
 
 /// The Python keyword of a settings field (the library's name, e.g. `ltca.positions`).
 pub fn keyword(field: &'static str) -> &'static str {
@@ -426,8 +424,8 @@ pub fn cylindrical_stiffness(
     worn_cycles: Option<Vec<f64>>,
     samples: Option<usize>,
 ) -> PyResult<(StiffnessMethod, Vec<f64>, usize)> {
+    // The range of `samples` and its memory are the library's checks.
     let samples = samples.unwrap_or(400);
-    check_count("samples", samples, 2, MAX_SAMPLES).map_err(refusal)?;
     let worn = worn_cycles.unwrap_or_else(|| vec![0.0]);
     facegear::analysis::limits::check_worn_states(&worn).map_err(refusal)?;
     let method = match method {
@@ -451,8 +449,8 @@ pub struct RotorKeywords {
 impl RotorKeywords {
     pub fn options(&self) -> PyResult<RotorOptions> {
         let scale = pitch_error_scale(self.pitch_error_scale)?;
+        // The range of `samples_per_mesh` is the library's check.
         let samples = self.samples_per_mesh.unwrap_or(32);
-        check_count("samples_per_mesh", samples, 4, MAX_SAMPLES).map_err(refusal)?;
         let cycles = self.cycles.clone().unwrap_or_default();
         check_list("cycles", cycles.len()).map_err(refusal)?;
         let stiffness = match &self.stiffness {

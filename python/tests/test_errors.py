@@ -96,3 +96,32 @@ def test_limits_of_the_drive_name_the_field():
     with pytest.raises(facegear.PairError, match="below the undercut limit") as e:
         facegear.Pair.default().with_fields({"pair.pressure_angle_deg": 22.0})
     assert e.value.field == "face_gear.inner_radius_mm"
+
+
+def test_the_memory_budget_is_the_command_lines(tmp_path):
+    """`set_max_memory_gb` is `--max-memory-gb`: a geometry grid estimated above the
+    budget (401 x (321 + 128 + 6) points at 1500 bytes, 274 MB, against 10 MB) is refused
+    before any work with the command line's words; the default grid (about 5 MB) runs."""
+    pair = facegear.Pair.default()
+    with pytest.raises(facegear.OptionError) as bad:
+        facegear.set_max_memory_gb(0.0)
+    assert "max_memory_gb" in str(bad.value)
+    facegear.set_max_memory_gb(0.01)
+    try:
+        assert abs(facegear.max_memory_gb() - 0.01) < 1e-15
+        with pytest.raises(facegear.OptionError) as e:
+            pair.geometry(across=401, flank_points=321, fillet_points=128)
+        message = str(e.value)
+        assert "max_memory_gb" in message and "10.0 MB" in message, message
+        pair.geometry()
+    finally:
+        facegear.set_max_memory_gb(None)
+    assert facegear.max_memory_gb() > 0.01
+    if _binary().exists():
+        run = subprocess.run(
+            [str(_binary()), "geometry", "--across", "401", "--flank-points", "321",
+             "--fillet-points", "128", "--max-memory-gb", "0.01", "--out", str(tmp_path / "o")],
+            capture_output=True, text=True)
+        assert run.returncode != 0
+        assert "274 MB" in run.stderr and "10.0 MB" in run.stderr, run.stderr
+        assert not (tmp_path / "o").exists()

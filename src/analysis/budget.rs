@@ -11,7 +11,16 @@
 //!   $3N$ equations ([`crate::fe::memory::solve_bytes_estimate`], both members held, or
 //!   [`crate::fe::memory::released_solve_bytes_estimate`], one after the other);
 //! - the recorded time samples of the dynamic responses, [`DYNAMICS_BYTES_PER_SAMPLE`]
-//!   each: $(T f_m n_{step})$ samples a state, $f_m = n_1 z_1 / 60$.
+//!   each: $(T f_m n_{step})$ samples a state, $f_m = n_1 z_1 / 60$;
+//! - the geometry stage's grid points, [`GEOMETRY_BYTES_PER_POINT`] each: $n_{across}
+//!   (n_{flank} + n_{fillet} + n_{land})$ points;
+//! - the TCA's positions, [`TCA_BYTES_PER_POSITION`] each;
+//! - the cylindrical stiffness' $K(t)$ samples, [`SPUR_STIFFNESS_BYTES_PER_SAMPLE`] for
+//!   each sample of each wear state.
+//!
+//! The hunting-tooth figures (`cylindrical hunting`) hold a fixed few hundred bytes
+//! whatever their input, below the smallest budget (1 MB), so that stage has no
+//! estimate.
 //!
 //! Every options `validate()` of a stage that meshes or integrates calls these checks,
 //! so a caller of [`super::FaceGearAnalysis`] (or of the Python stages) is held to the
@@ -36,6 +45,18 @@ pub const MESH_BYTES_PER_NODE: f64 = 1500.0;
 /// Bytes stored per recorded sample of one dynamics state (time, force, acceleration,
 /// deflection and the signal analysis' copies).
 pub const DYNAMICS_BYTES_PER_SAMPLE: f64 = 160.0;
+
+/// Bytes per grid point of the geometry stage (both members' sampled flanks, the
+/// sections, the tables and the STL text; measured, sampled from /proc: 401 x 455
+/// points (321 + 128 + 6 across) peaked at 187 MB, 201 x 231 at 55 MB, about 1,000
+/// bytes a point above the process's 10 MB; kept with a margin).
+pub const GEOMETRY_BYTES_PER_POINT: f64 = 1500.0;
+/// Bytes per position of a TCA path (the contact states, ellipses, tables; measured:
+/// 2001 positions peaked 3.1 MB above 41 positions, about 1,600 bytes a position).
+pub const TCA_BYTES_PER_POSITION: f64 = 2500.0;
+/// Bytes per $K(t)$ sample and wear state of the cylindrical stiffness (measured:
+/// 100,000 samples x 10 states peaked at 111 MB, about 100 bytes each).
+pub const SPUR_STIFFNESS_BYTES_PER_SAMPLE: f64 = 160.0;
 
 /// The budget in bytes as `f64` bits; 0 until set (then the default applies).
 static BUDGET_BITS: AtomicU64 = AtomicU64::new(0);
@@ -105,6 +126,47 @@ pub fn check_memory(what: String, estimate: f64) -> Result<(), SettingError> {
         });
     }
     Ok(())
+}
+
+/// Refuses `count` items of `bytes_each` above the budget; `what` names the fields and
+/// their values (in backticks).
+pub fn check_items_memory(what: String, count: f64, bytes_each: f64) -> Result<(), SettingError> {
+    check_memory(what, count * bytes_each)
+}
+
+/// The geometry stage's grid points (module doc) against the budget.
+pub fn check_geometry_memory(
+    d: &crate::geometry::sampling::GridDensity,
+) -> Result<(), SettingError> {
+    let points = d.across as f64 * (d.flank + d.fillet + d.land) as f64;
+    check_items_memory(
+        format!(
+            "geometry `density.across` {} `density.flank` {} `density.fillet` {} \
+             `density.land` {} ({points:.3e} grid points)",
+            d.across, d.flank, d.fillet, d.land
+        ),
+        points,
+        GEOMETRY_BYTES_PER_POINT,
+    )
+}
+
+/// A TCA of `positions` positions against the budget (field `positions`).
+pub fn check_tca_memory(positions: usize) -> Result<(), SettingError> {
+    check_items_memory(
+        format!("tca `positions` {positions}"),
+        positions as f64,
+        TCA_BYTES_PER_POSITION,
+    )
+}
+
+/// The cylindrical stiffness' `samples` of each of `states` wear states against the
+/// budget.
+pub fn check_spur_stiffness_memory(samples: usize, states: usize) -> Result<(), SettingError> {
+    check_items_memory(
+        format!("cylindrical stiffness `samples` {samples} x {states} wear states"),
+        samples as f64 * states.max(1) as f64,
+        SPUR_STIFFNESS_BYTES_PER_SAMPLE,
+    )
 }
 
 /// Estimated size of the two members' FE meshes (module doc).

@@ -109,6 +109,12 @@ impl CylindricalRotorReport {
             reason: reason.into(),
         };
         super::limits::check_pitch_error_scale(o.pitch_error_scale)?;
+        super::limits::check_count(
+            "samples_per_mesh",
+            o.samples_per_mesh,
+            4,
+            super::limits::MAX_SAMPLES,
+        )?;
         if ltca {
             super::budget::check_spur_memory("cylindrical rotor", &o.ltca)?;
         }

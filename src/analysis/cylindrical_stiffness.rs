@@ -86,11 +86,8 @@ impl CylindricalStiffnessReport {
             reason,
         };
         super::limits::check_worn_states(worn_cycles)?;
-        if samples < 2 {
-            return Err(check(format!(
-                "`samples` must be at least 2, got {samples}"
-            )));
-        }
+        super::limits::check_count("samples", samples, 2, super::limits::MAX_SAMPLES)?;
+        super::budget::check_spur_stiffness_memory(samples, worn_cycles.len())?;
         if method == StiffnessMethod::Iso6336 && worn_cycles.iter().any(|&c| c > 0.0) {
             return Err(check(
                 "`worn_cycles`: ISO 6336 has no wear states; use the potential-energy method"

@@ -87,6 +87,8 @@ impl FaceGearAnalysis {
     /// # Ok::<(), facegear::analysis::AnalysisError>(())
     /// ```
     pub fn tca(&self, options: &TcaOptions) -> Result<TcaResult, AnalysisError> {
+        options.validate(&self.drive)?;
+        super::budget::check_tca_memory(options.positions)?;
         Ok(super::modified_tca(&self.drive, options)?)
     }
 

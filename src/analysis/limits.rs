@@ -37,6 +37,9 @@ pub const MAX_SECTION_REVOLUTIONS: usize = 10_000;
 pub const MAX_STEPS_PER_MESH: usize = 5000;
 /// Most integration steps of one dynamics state (recorded + transient).
 pub const MAX_DYNAMICS_STEPS: f64 = 2e7;
+/// Most samples of a cylindrical stiffness curve (`samples`) or of a geared-rotor mesh
+/// period (`samples_per_mesh`).
+pub const MAX_SAMPLES: usize = 100_000;
 /// Most grid points of the geometry stage in any direction of a flank grid (stations
 /// across the face width, points on the flank, the fillet, the land): 2001 puts a
 /// point every 0.1 µm of a 0.2 mm fillet, past any use, and keeps the grids (9 numbers
@@ -505,7 +508,8 @@ pub fn check_list(field: &'static str, len: usize) -> Result<(), SettingError> {
 }
 
 impl GeometryOptions {
-    /// Checks the grid counts: 2 to [`MAX_GEOMETRY_POINTS`] in each direction.
+    /// Checks the grid counts (2 to [`MAX_GEOMETRY_POINTS`] in each direction) and
+    /// the points' memory ([`super::budget::check_geometry_memory`]).
     pub fn validate(&self) -> Result<(), SettingError> {
         let d = &self.density;
         for (field, value) in [
@@ -516,7 +520,7 @@ impl GeometryOptions {
         ] {
             check_count(field, value, 2, MAX_GEOMETRY_POINTS)?;
         }
-        Ok(())
+        super::budget::check_geometry_memory(d)
     }
 }
 

@@ -47,6 +47,8 @@ pub struct TcaReport {
 impl TcaReport {
     /// Runs the TCA.
     pub fn compute(drive: &FaceGearDrive, options: &TcaOptions) -> Result<Self, AnalysisError> {
+        options.validate(drive)?;
+        super::budget::check_tca_memory(options.positions)?;
         Ok(Self {
             drive: drive.clone(),
             result: super::modified_tca(drive, options)?,

@@ -44,10 +44,17 @@ pub fn run(
 ) -> Result<(), CliError> {
     let (z1, z2) = args.teeth;
     let h = HuntingTooth::new(z1, z2, args.rpm).map_err(|e| match e {
-        crate::analysis::options::ExcitationError::Failed { reason, .. } => CliError::Check {
-            step: "command line",
-            reason: format!("--teeth/--rpm: {reason}"),
-        },
+        crate::analysis::options::ExcitationError::Failed { reason, .. } => {
+            let option = if reason.starts_with("rpm") {
+                "--rpm"
+            } else {
+                "--teeth"
+            };
+            CliError::Check {
+                step: "command line",
+                reason: format!("{option}: {reason}"),
+            }
+        }
     })?;
     let s = h.summary()?;
     create_dir(&args.out)?;

@@ -8,6 +8,8 @@
 
 use crate::cli::CliError;
 
+/// `cylindrical stiffness --samples`, `cylindrical rotor --samples-per-mesh`.
+pub use crate::analysis::limits::MAX_SAMPLES;
 /// The analysis API's limits: `stiffness --positions` (as `ltca`), `--fourier-order`,
 /// `--teeth` of the FE meshes (per member), elements per tooth in any direction of
 /// `--density`, `wear --cycles` and `--worn-cycles` (pinion revolutions), `dynamics
@@ -28,8 +30,6 @@ pub use crate::analysis::options::MAX_TCA_POSITIONS;
 /// `sdof --periods` and `--transient-periods`, `--sweep ...:COUNT`, periods times
 /// sweep values of one `sdof` run: the library's caps.
 pub use crate::analysis::{MAX_SDOF_PERIODS, MAX_SDOF_SWEEP, MAX_SDOF_TOTAL_PERIODS};
-/// `cylindrical stiffness --samples`, `cylindrical rotor --samples-per-mesh`.
-pub const MAX_SAMPLES: usize = 100_000;
 
 /// Sets the library's memory budget from `--max-memory-gb` (once, at start-up;
 /// [`crate::analysis::budget`] holds the model and every stage's check).
@@ -82,7 +82,7 @@ pub(crate) fn option_message(e: SettingError) -> String {
 /// names in backticks ([`flags_in`]).
 pub(crate) fn option_name(field: &str) -> &str {
     match field {
-        "options.positions" | "ltca.positions" => "--positions",
+        "positions" | "options.positions" | "ltca.positions" => "--positions",
         "options.fourier_order" => "--fourier-order",
         "worn_cycles" => "--worn-cycles",
         "ccx_timeout_s" => "--ccx-timeout-s",
@@ -106,6 +106,7 @@ pub(crate) fn option_name(field: &str) -> &str {
         "realizations" | "hunting_study" => "--realizations",
         "dynamic_wear" => "--dynamic-wear",
         "samples" => "--samples",
+        "samples_per_mesh" => "--samples-per-mesh",
         "pitch_error_scale" => "--pitch-error-scale",
         "out" => "--out",
         "model.zeta" => "--zeta",

@@ -65,7 +65,7 @@ impl HuntingTooth {
     ///
     /// # Errors
     /// [`ExcitationError::Failed`] naming the field when a tooth number is zero or the speed is not
-    /// a positive finite number.
+    /// a positive finite number at most [`crate::gear_data::MAX_SPEED_RPM`].
     pub fn new(z1: u32, z2: u32, rpm: f64) -> Result<Self, ExcitationError> {
         for (field, z) in [("z1", z1), ("z2", z2)] {
             if z == 0 {
@@ -75,10 +75,14 @@ impl HuntingTooth {
                 });
             }
         }
-        if !(rpm.is_finite() && rpm > 0.0) {
+        let max_rpm = crate::gear_data::MAX_SPEED_RPM;
+        if !(rpm.is_finite() && rpm > 0.0 && rpm <= max_rpm) {
             return Err(ExcitationError::Failed {
                 step: "hunting-tooth analysis",
-                reason: format!("rpm must be a positive finite speed, got {rpm}"),
+                reason: format!(
+                    "rpm must be above 0 and at most {max_rpm:e} rpm (the pair files' \
+                     speed limit), got {rpm:.6e}"
+                ),
             });
         }
         let n_ap = gcd(u64::from(z1), u64::from(z2));

@@ -27,8 +27,8 @@ pub use pair::{
 /// The pair ranges of the torques and the spur face width (`validate`'s docs give the
 /// reasons).
 pub use validate::{
-    MAX_FACE_WIDTH_OVER_DIAMETER, MAX_LINE_LOAD_N_PER_MM, MIN_LINE_LOAD_N_PER_MM, max_torque_nm,
-    torque_range_nm,
+    MAX_FACE_WIDTH_OVER_DIAMETER, MAX_LINE_LOAD_N_PER_MM, MAX_SPEED_RPM, MIN_LINE_LOAD_N_PER_MM,
+    max_torque_nm, torque_range_nm,
 };
 
 /// The default pair (`geometry/face-gear-seed.toml`), embedded in the binary.
