@@ -144,3 +144,57 @@ fn bad_options_are_refused_by_name() {
         assert!(err.contains(word), "{args:?}: {err}");
     }
 }
+
+/// One member's factor at a time (the stage's default) against both factors kept from
+/// the curve to the stresses: the same model solved twice, so the root stresses, their
+/// nodes and the peak positions agree to 1e-9 of the largest, new and worn (after 15e7
+/// cycles) at 6x16x2, new at 8x14x2.
+#[test]
+fn one_factor_at_a_time_gives_the_kept_factors_stresses() {
+    use facegear::stiffness::FactorRetention;
+    let d = drive();
+    for (density, worn_cycles) in [((6, 16, 2), 15e7), ((8, 14, 2), 0.0)] {
+        let mut s = settings(&d);
+        s.mesh.density = MeshDensity {
+            width: density.0,
+            height: density.1,
+            thickness: density.2,
+        };
+        s.worn_cycles = worn_cycles;
+        let run = |retention| {
+            FaceGearStress::compute_retaining(&d, &s, None, retention, &mut |_, _| {})
+                .expect("stress")
+        };
+        let (released, kept) = (run(FactorRetention::Release), run(FactorRetention::Keep));
+        let states = |r: &FaceGearStress| {
+            let mut v = vec![r.new.clone()];
+            v.extend(r.worn.clone());
+            v
+        };
+        let (a, b) = (states(&released), states(&kept));
+        assert_eq!(a.len(), 1 + usize::from(worn_cycles > 0.0), "{density:?}");
+        for (x, y) in a.iter().zip(&b) {
+            for (m, n) in [(&x.pinion, &y.pinion), (&x.face_gear, &y.face_gear)] {
+                let top = n
+                    .roots
+                    .iter()
+                    .flatten()
+                    .map(|r| r.sigma1.abs())
+                    .fold(0.0, f64::max);
+                assert!(top > 20.0, "{density:?} {}: {top} MPa", n.name);
+                assert_eq!(m.peak_position, n.peak_position, "{}", n.name);
+                for (p, q) in m.roots.iter().flatten().zip(n.roots.iter().flatten()) {
+                    assert_eq!((p.flank, p.node), (q.flank, q.node), "{}", n.name);
+                    assert!(
+                        (p.sigma1 - q.sigma1).abs() <= 1e-9 * top,
+                        "{density:?} {} {}: {} vs {} MPa",
+                        x.label,
+                        n.name,
+                        p.sigma1,
+                        q.sigma1
+                    );
+                }
+            }
+        }
+    }
+}

@@ -181,9 +181,9 @@ pub struct MeshEstimate {
 pub enum FeWork {
     /// Meshing and writing (the `mesh` stage).
     Mesh,
-    /// Factoring and solving with both factors held (stress, LTCA).
+    /// Factoring and solving with both factors held (LTCA, `stress` keeping its factors).
     Factor,
-    /// Factoring and condensing one member after the other (stiffness without the
+    /// Factoring and condensing one member after the other (`stress`, stiffness without the
     /// CalculiX comparison).
     ReleasedFactor,
 }

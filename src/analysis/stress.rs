@@ -1,8 +1,10 @@
 //! The tooth-stress stage of the face-gear drive: the loaded contact of the stiffness
-//! stage ([`super::stiffness`]: both members meshed, factored once, the contact solved
+//! stage ([`super::stiffness`]: both members meshed and factored, the contact solved
 //! by influence coefficients at `positions` over a mesh cycle, new flanks and worn after
 //! `worn_cycles` of the wear life), and at every position each member re-solved under
-//! its contact forces and its stresses recovered ([`crate::stiffness::tooth_stress`]).
+//! its contact forces and its stresses recovered ([`crate::stiffness::tooth_stress`]);
+//! one member's factor is in memory at a time (the curve releases each member's after
+//! its condensation; each is factored again for its stresses and released).
 //!
 //! Per position and member: the **root stress** of every meshed tooth, the largest
 //! nodal maximum principal stress $\sigma_1$ on the tension-side fillet (below the
@@ -164,7 +166,21 @@ fn member_stress(
         Member::FaceGear
     };
     model.member_model(member)?;
-    let model = &*model;
+    let stresses = member_stress_with_factor(model, member, mesh, curve, pinion);
+    if model.retention() == FactorRetention::Release {
+        model.release_model(member);
+    }
+    stresses
+}
+
+/// [`member_stress`] on the factor `model` holds for `member`.
+fn member_stress_with_factor(
+    model: &ContactModel<'_>,
+    member: Member,
+    mesh: &MemberMesh,
+    curve: &StiffnessCurve,
+    pinion: bool,
+) -> Result<MemberStress, AnalysisError> {
     let fe = model.held_model(member).ok_or(AnalysisError::Empty {
         stage: "stress",
         what: "factored member model",
@@ -233,7 +249,7 @@ fn member_stress(
 fn run_state(
     drive: &FaceGearDrive,
     tca: &TcaResult,
-    settings: &StiffnessSettings,
+    (settings, retention): (&StiffnessSettings, FactorRetention),
     deviation: &dyn FlankDeviation,
     label: &str,
     progress: &mut dyn FnMut(usize, usize),
@@ -243,7 +259,7 @@ fn run_state(
         tca,
         settings,
         deviation,
-        FactorRetention::Keep,
+        retention,
         progress,
         |_| Ok(()),
         |model, (p, g), curve| {
@@ -279,13 +295,27 @@ impl FaceGearStress {
     }
 
     /// Checks `settings` as the stage uses them: the Fourier order lowered to what the
-    /// positions carry (the stage reports no fit), then
-    /// [`StiffnessSettings::validate`].
+    /// positions carry (the stage reports no fit), the counts of
+    /// [`StiffnessSettings::validate`], then the memory of one member's factor at a time
+    /// ([`Self::compute`]).
     pub fn validate(settings: &StiffnessSettings) -> Result<(), super::SettingError> {
+        Self::validate_retaining(settings, FactorRetention::Release)
+    }
+
+    /// [`Self::validate`] for [`Self::compute_retaining`]: both factors' memory with
+    /// [`FactorRetention::Keep`].
+    pub fn validate_retaining(
+        settings: &StiffnessSettings,
+        retention: FactorRetention,
+    ) -> Result<(), super::SettingError> {
+        use super::budget::FeWork;
         let settings = settings.with_fit_order_of_positions();
         settings.validate_counts()?;
         let fields = ("mesh.teeth", "mesh.density");
-        let work = super::budget::FeWork::Factor;
+        let work = match retention {
+            FactorRetention::Keep => FeWork::Factor,
+            FactorRetention::Release => FeWork::ReleasedFactor,
+        };
         super::budget::check_fe_memory("stress", fields, &settings.mesh, work).map(|_| ())
     }
 
@@ -299,7 +329,23 @@ impl FaceGearStress {
         wear: Option<&WearResult>,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Self, AnalysisError> {
-        Self::validate(settings)?;
+        Self::compute_retaining(drive, settings, wear, FactorRetention::Release, progress)
+    }
+
+    /// [`Self::compute`] with the members' factors handled as `retention` says:
+    /// [`FactorRetention::Release`] (the stage's own, one member's factor in memory at a
+    /// time: the curve releases each after its condensation, then each member is
+    /// factored again for its stresses and released), or [`FactorRetention::Keep`]
+    /// (both factors held from the curve to the stresses: two factorizations fewer,
+    /// both factors' memory; the reference of `tests/face_gear_stress.rs`).
+    pub fn compute_retaining(
+        drive: &FaceGearDrive,
+        settings: &StiffnessSettings,
+        wear: Option<&WearResult>,
+        retention: FactorRetention,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<Self, AnalysisError> {
+        Self::validate_retaining(settings, retention)?;
         let settings = &settings.with_fit_order_of_positions();
         let (new, worn) = new_and_worn(
             drive,
@@ -308,7 +354,14 @@ impl FaceGearStress {
             "stress",
             progress,
             |tca, deviation, label, _, progress| {
-                run_state(drive, tca, settings, deviation, label, progress)
+                run_state(
+                    drive,
+                    tca,
+                    (settings, retention),
+                    deviation,
+                    label,
+                    progress,
+                )
             },
         )?;
         Ok(Self {

@@ -322,6 +322,11 @@ impl<'a> ContactModel<'a> {
         self.context.retention = retention;
     }
 
+    /// Whether the factors are kept after the condensation.
+    pub fn retention(&self) -> FactorRetention {
+        self.context.retention
+    }
+
     /// A member's FE model, assembled and factored again if it was released.
     pub fn member_model(&mut self, member: Member) -> Result<&MemberModel, StiffnessError> {
         let body = match member {
@@ -329,6 +334,18 @@ impl<'a> ContactModel<'a> {
             Member::FaceGear => &mut self.face_gear,
         };
         self.context.factored(body)
+    }
+
+    /// Drops a member's FE model and factor (the stresses of one member after the
+    /// other); [`Self::member_model`] factors it again. Its condensed flank compliance
+    /// stays.
+    pub fn release_model(&mut self, member: Member) {
+        let body = match member {
+            Member::Pinion => &mut self.pinion,
+            Member::FaceGear => &mut self.face_gear,
+        };
+        body.model = None;
+        body.pool.release_condenser();
     }
 
     /// A member's FE model if it is held (always with [`FactorRetention::Keep`] once
