@@ -179,6 +179,7 @@ fn released_factors_give_the_curve_of_kept_ones() {
     for cutoff in [0.02, 0.0015] {
         let run = |retention: FactorRetention| {
             let mut model = contact_model(&d, &o, &pinion, &face);
+            model.set_compliance_method(ComplianceMethod::Condensation);
             model.set_factor_retention(retention);
             let mut contact = exact_gaps(&d);
             contact.cutoff = cutoff;

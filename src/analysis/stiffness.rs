@@ -22,8 +22,8 @@ use crate::mesh::assembly::mesh_angles;
 use crate::mesh::{MemberMesh, MeshOptions, MeshPosition, mesh_face_gear, mesh_pinion};
 use crate::stiffness::calculix::run_calculix_with_timeout;
 use crate::stiffness::{
-    ContactModel, ContactOptions, ContactSampling, FactorRetention, GapGeometry, LocalCompliance,
-    StiffnessCurve, StiffnessOptions, mesh_stiffness_curve,
+    ComplianceMethod, ContactModel, ContactOptions, ContactSampling, FactorRetention, GapGeometry,
+    LocalCompliance, StiffnessCurve, StiffnessOptions, mesh_stiffness_curve,
 };
 use crate::tca::{MeshPlacement, TcaOptions, TcaResult, run_tca};
 use crate::wear::{WearMap, WearOptions, WearResult};
@@ -214,6 +214,11 @@ pub(crate) fn with_curve<R>(
         settings.points_per_edge,
     )?;
     model.set_factor_retention(retention);
+    if retention == FactorRetention::Keep {
+        // The kept member factors serve the stresses: the condensation reuses them
+        // instead of factoring the sectors as well.
+        model.set_compliance_method(ComplianceMethod::Condensation);
+    }
     before_curve(&mut model)?;
     let curve = mesh_stiffness_curve(&mut model, drive, tca, &settings.options, progress)?;
     then(&mut model, (&pinion, &face_gear), curve)

@@ -51,8 +51,8 @@ use faer::{Accum, Mat, MatRef, Par};
 use nalgebra::{DMatrix, Vector3};
 use rayon::prelude::*;
 
-use super::FeError;
 use super::member_model::MemberModel;
+use super::{Cholesky, FeError};
 
 /// Columns substituted together.
 pub const CONDENSE_BLOCK: usize = 64;
@@ -101,7 +101,7 @@ fn panel_count(raw: &SymbolicCholeskyRaw<usize>) -> usize {
 
 /// $W = L^{-1} P B$ of one block of columns, on the panels it reaches.
 #[derive(Debug, Clone)]
-struct ReachBlock {
+pub(crate) struct ReachBlock {
     /// Reached panels, ascending (children before parents).
     panels: Vec<usize>,
     /// Local row of each reached panel's first column (one more entry: the total).
@@ -109,24 +109,29 @@ struct ReachBlock {
     w: Mat<f64>,
 }
 
-/// A body's condensation onto flank nodes, grown block by block.
+impl ReachBlock {
+    /// Values held (8 bytes each).
+    pub(crate) fn stored_values(&self) -> usize {
+        self.w.nrows() * self.w.ncols()
+    }
+}
+
+/// The panel (supernode) tree of a factor: each panel's first column and parent, and
+/// the panel of each column.
 #[derive(Debug, Clone, Default)]
-pub struct FlankCondenser {
+pub(crate) struct PanelTree {
     equations: usize,
     panel_start: Vec<usize>,
     parent: Vec<usize>,
     panel_of: Vec<usize>,
-    blocks: Vec<ReachBlock>,
-    /// (block, column in block) of each added column, in the order of addition.
-    slots: Vec<(usize, usize)>,
 }
 
-impl FlankCondenser {
-    /// The panel tree of `model`'s factor.
-    pub fn new(model: &MemberModel) -> Self {
-        let sym = model.cholesky.symbolic().faer_symbolic();
-        let (raw, values) = (sym.raw(), model.cholesky.values());
-        let n = model.equations();
+impl PanelTree {
+    /// The panel tree of `chol`.
+    pub(crate) fn new(chol: &Cholesky) -> Self {
+        let sym = chol.symbolic().faer_symbolic();
+        let (raw, values) = (sym.raw(), chol.values());
+        let n = chol.equations();
         let count = panel_count(raw);
         let mut panel_start = Vec::with_capacity(count + 1);
         let mut panel_of = vec![0; n];
@@ -147,107 +152,49 @@ impl FlankCondenser {
             panel_start,
             parent,
             panel_of,
-            blocks: Vec::new(),
-            slots: Vec::new(),
         }
     }
 
-    /// Columns added so far.
-    pub fn columns(&self) -> usize {
-        self.slots.len()
-    }
-
-    /// Values held in the kept blocks of $W$ (8 bytes each).
-    pub fn stored_values(&self) -> usize {
-        self.blocks.iter().map(|b| b.w.nrows() * b.w.ncols()).sum()
-    }
-
-    /// Adds one column per node ($\mathbf n_j$ on the node's free dofs) and returns the
-    /// compliance between every column (those added before, then these, in order) and
-    /// the new ones (mm/N): $C_{ij} = \mathbf n_i\cdot\mathbf u_i(\mathbf n_j)$.
-    pub fn add(
-        &mut self,
-        model: &MemberModel,
-        nodes: &[usize],
-        directions: &[Vector3<f64>],
-    ) -> Result<DMatrix<f64>, FeError> {
-        if nodes.len() != directions.len() {
-            return Err(FeError::DimensionMismatch {
-                what: "compliance directions",
-                expected: nodes.len(),
-                found: directions.len(),
-            });
-        }
-        if model.equations() != self.equations {
-            return Err(FeError::DimensionMismatch {
-                what: "condensed model equations",
-                expected: self.equations,
-                found: model.equations(),
-            });
-        }
-        let sym = model.cholesky.symbolic().faer_symbolic();
-        let inv = sym.perm().map(|p| p.arrays().1);
-        // The permuted non-zeros of each new column.
-        let mut cols: Vec<Vec<(usize, f64)>> = Vec::with_capacity(nodes.len());
-        for (&n, d) in nodes.iter().zip(directions) {
-            model.check_node("a compliance node", n)?;
-            let col = (0..3)
-                .filter_map(|c| {
-                    model.system.equation[3 * n + c].map(|e| (inv.map_or(e, |v| v[e]), d[c]))
-                })
-                .collect();
-            cols.push(col);
-        }
-        // Blocks of columns close in the elimination order.
-        let mut order: Vec<usize> = (0..nodes.len()).collect();
-        let key = |j: usize| cols[j].iter().map(|e| e.0).min().unwrap_or(NONE);
-        order.sort_by_key(|&j| (key(j), j));
-        let first_new_block = self.blocks.len();
-        let chunks: Vec<&[usize]> = order.chunks(CONDENSE_BLOCK).collect();
-        let new_blocks: Vec<ReachBlock> = chunks
-            .par_iter()
-            .map(|chunk| self.substitute(model, chunk.iter().map(|&j| &cols[j][..])))
-            .collect();
-        let first_new_slot = self.slots.len();
-        let mut new_slots = vec![(0, 0); nodes.len()];
-        for (b, chunk) in chunks.iter().enumerate() {
-            for (k, &j) in chunk.iter().enumerate() {
-                new_slots[j] = (first_new_block + b, k);
+    /// The trailing block $L_{\Gamma\Gamma}$ of $L$ (rows and columns from `stop` on,
+    /// elimination order), dense, lower triangle (zeros above).
+    pub(crate) fn trailing_block(&self, chol: &Cholesky, stop: usize) -> Mat<f64> {
+        let sym = chol.symbolic().faer_symbolic();
+        let (raw, values) = (sym.raw(), chol.values());
+        let n = self.equations;
+        let m = n.saturating_sub(stop);
+        let mut l = Mat::<f64>::zeros(m, m);
+        for p in 0..self.parent.len() {
+            let (s, e) = (self.panel_start[p], self.panel_start[p + 1]);
+            if e <= stop {
+                continue;
+            }
+            let pn = panel(raw, values, p);
+            for c in s.max(stop)..e {
+                let jc = c - s;
+                for r in c..e {
+                    l[(r - stop, c - stop)] = pn.val[(r - s, jc)];
+                }
+                for (idx, &r) in pn.pattern.iter().enumerate() {
+                    l[(r - stop, c - stop)] = pn.val[(pn.ncols + idx, jc)];
+                }
             }
         }
-        self.blocks.extend(new_blocks);
-        self.slots.extend(new_slots);
-        Ok(self.compliance_to_new(first_new_block, first_new_slot))
+        l
     }
 
-    /// $C$ between all columns and those from `first_slot` on (blocks from
-    /// `first_block` on).
-    fn compliance_to_new(&self, first_block: usize, first_slot: usize) -> DMatrix<f64> {
-        let pairs: Vec<(usize, usize)> = (0..self.blocks.len())
-            .flat_map(|a| (first_block..self.blocks.len()).map(move |b| (a, b)))
-            .collect();
-        let grams: Vec<Mat<f64>> = pairs
-            .par_iter()
-            .map(|&(a, b)| gram(&self.blocks[a], &self.blocks[b]))
-            .collect();
-        let index: std::collections::HashMap<(usize, usize), usize> =
-            pairs.iter().enumerate().map(|(k, &p)| (p, k)).collect();
-        let (all, new) = (self.slots.len(), self.slots.len() - first_slot);
-        DMatrix::from_fn(all, new, |i, j| {
-            let (a, ka) = self.slots[i];
-            let (b, kb) = self.slots[first_slot + j];
-            grams[index[&(a, b)]][(ka, kb)]
-        })
-    }
-
-    /// The forward substitution of one block of sparse columns over their reach.
-    fn substitute<'c>(
+    /// The forward substitution of one block of sparse columns (rows in elimination
+    /// order) over their reach, restricted to the columns of $L$ before `stop`: the
+    /// returned block holds $W_I = L_{II}^{-1} B_I$ on the rows before `stop`, and the
+    /// dense matrix the rows from `stop` on, $B_\Gamma - L_{\Gamma I} W_I$ (with `stop`
+    /// the equations, the full $W = L^{-1} B$ and an empty matrix).
+    pub(crate) fn substitute<'c>(
         &self,
-        model: &MemberModel,
+        chol: &Cholesky,
         cols: impl Iterator<Item = &'c [(usize, f64)]> + Clone,
-    ) -> ReachBlock {
-        let sym = model.cholesky.symbolic().faer_symbolic();
-        let (raw, values) = (sym.raw(), model.cholesky.values());
+        stop: usize,
+    ) -> (ReachBlock, Mat<f64>) {
+        let sym = chol.symbolic().faer_symbolic();
+        let (raw, values) = (sym.raw(), chol.values());
         let mut local = vec![NONE; self.parent.len()];
         let mut panels = Vec::new();
         for col in cols.clone() {
@@ -281,37 +228,223 @@ impl FlankCondenser {
             }
         }
         let mut tmp = Mat::<f64>::zeros(0, 0);
+        // Local rows of the columns before `stop`.
+        let mut interior_rows = 0;
+        let mut interior_panels = 0;
         for &p in &panels {
             let pn = panel(raw, values, p);
-            let o = local[p];
-            let (top, bot) = pn.val.split_at_row(pn.ncols);
-            solve_lower_triangular_in_place(top, w.as_mut().subrows_mut(o, pn.ncols), Par::Seq);
-            if pn.pattern.is_empty() {
+            if pn.start >= stop {
                 continue;
             }
-            tmp.resize_with(pn.pattern.len(), width, |_, _| 0.0);
+            let o = local[p];
+            let k = pn.ncols.min(stop - pn.start);
+            interior_rows = o + k;
+            interior_panels += 1;
+            let (top, rest) = pn.val.subcols(0, k).split_at_row(k);
+            solve_lower_triangular_in_place(top, w.as_mut().subrows_mut(o, k), Par::Seq);
+            if rest.nrows() == 0 {
+                continue;
+            }
+            tmp.resize_with(rest.nrows(), width, |_, _| 0.0);
             matmul(
                 tmp.as_mut(),
                 Accum::Replace,
-                bot,
-                w.as_ref().subrows(o, pn.ncols),
+                rest,
+                w.as_ref().subrows(o, k),
                 1.0,
                 Par::Seq,
             );
-            for (k, &i) in pn.pattern.iter().enumerate() {
-                let r = row_of(i);
+            // The panel's own rows after the k solved ones, then its pattern.
+            let own = pn.ncols - k;
+            for idx in 0..rest.nrows() {
+                let r = if idx < own {
+                    o + k + idx
+                } else {
+                    row_of(pn.pattern[idx - own])
+                };
                 for j in 0..width {
-                    w[(r, j)] -= tmp[(k, j)];
+                    w[(r, j)] -= tmp[(idx, j)];
                 }
             }
         }
-        ReachBlock { panels, offsets, w }
+        let n = self.equations;
+        let mut gamma = Mat::<f64>::zeros(n.saturating_sub(stop), width);
+        if stop < n {
+            for &p in &panels {
+                let (s, e) = (self.panel_start[p], self.panel_start[p + 1]);
+                for i in s.max(stop)..e {
+                    for j in 0..width {
+                        gamma[(i - stop, j)] = w[(local[p] + i - s, j)];
+                    }
+                }
+            }
+            panels.truncate(interior_panels);
+            offsets.truncate(interior_panels);
+            offsets.push(interior_rows);
+            w.truncate(interior_rows, width);
+        }
+        (ReachBlock { panels, offsets, w }, gamma)
     }
+}
+
+/// A body's condensation onto flank nodes, grown block by block.
+#[derive(Debug, Clone, Default)]
+pub struct FlankCondenser {
+    tree: PanelTree,
+    blocks: Vec<ReachBlock>,
+    /// (block, column in block) of each added column, in the order of addition.
+    slots: Vec<(usize, usize)>,
+}
+
+impl FlankCondenser {
+    /// The panel tree of `model`'s factor.
+    pub fn new(model: &MemberModel) -> Self {
+        Self::for_factor(&model.cholesky)
+    }
+
+    /// The panel tree of the factor `chol`.
+    pub fn for_factor(chol: &Cholesky) -> Self {
+        Self {
+            tree: PanelTree::new(chol),
+            blocks: Vec::new(),
+            slots: Vec::new(),
+        }
+    }
+
+    /// Columns added so far.
+    pub fn columns(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// Values held in the kept blocks of $W$ (8 bytes each).
+    pub fn stored_values(&self) -> usize {
+        self.blocks.iter().map(ReachBlock::stored_values).sum()
+    }
+
+    /// Adds one column per node ($\mathbf n_j$ on the node's free dofs) and returns the
+    /// compliance between every column (those added before, then these, in order) and
+    /// the new ones (mm/N): $C_{ij} = \mathbf n_i\cdot\mathbf u_i(\mathbf n_j)$.
+    pub fn add(
+        &mut self,
+        model: &MemberModel,
+        nodes: &[usize],
+        directions: &[Vector3<f64>],
+    ) -> Result<DMatrix<f64>, FeError> {
+        check_directions(nodes, directions)?;
+        let mut cols: Vec<Vec<(usize, f64)>> = Vec::with_capacity(nodes.len());
+        for (&n, d) in nodes.iter().zip(directions) {
+            model.check_node("a compliance node", n)?;
+            let col = (0..3)
+                .filter_map(|c| model.system.equation[3 * n + c].map(|e| (e, d[c])))
+                .collect();
+            cols.push(col);
+        }
+        self.add_columns(&model.cholesky, &cols)
+    }
+
+    /// Adds the sparse columns `cols` ((equation, value) pairs, equations unpermuted)
+    /// of $B$ and returns $B^\top K^{-1} B$ between every column and the new ones.
+    pub fn add_columns(
+        &mut self,
+        chol: &Cholesky,
+        cols: &[Vec<(usize, f64)>],
+    ) -> Result<DMatrix<f64>, FeError> {
+        if chol.equations() != self.tree.equations {
+            return Err(FeError::DimensionMismatch {
+                what: "condensed model equations",
+                expected: self.tree.equations,
+                found: chol.equations(),
+            });
+        }
+        let sym = chol.symbolic().faer_symbolic();
+        let inv = sym.perm().map(|p| p.arrays().1);
+        let cols: Vec<Vec<(usize, f64)>> = cols
+            .iter()
+            .map(|c| {
+                c.iter()
+                    .map(|&(e, v)| (inv.map_or(e, |p| p[e]), v))
+                    .collect()
+            })
+            .collect();
+        // Blocks of columns close in the elimination order.
+        let mut order: Vec<usize> = (0..cols.len()).collect();
+        let key = |j: usize| cols[j].iter().map(|e| e.0).min().unwrap_or(NONE);
+        order.sort_by_key(|&j| (key(j), j));
+        let first_new_block = self.blocks.len();
+        let chunks: Vec<&[usize]> = order.chunks(CONDENSE_BLOCK).collect();
+        let n = self.tree.equations;
+        let new_blocks: Vec<ReachBlock> = chunks
+            .par_iter()
+            .map(|chunk| {
+                self.tree
+                    .substitute(chol, chunk.iter().map(|&j| &cols[j][..]), n)
+                    .0
+            })
+            .collect();
+        let first_new_slot = self.slots.len();
+        let mut new_slots = vec![(0, 0); cols.len()];
+        for (b, chunk) in chunks.iter().enumerate() {
+            for (k, &j) in chunk.iter().enumerate() {
+                new_slots[j] = (first_new_block + b, k);
+            }
+        }
+        self.blocks.extend(new_blocks);
+        self.slots.extend(new_slots);
+        Ok(compliance_to_new(
+            &self.blocks,
+            &self.slots,
+            (first_new_block, first_new_slot),
+            |_, _| true,
+        ))
+    }
+}
+
+/// One direction per node, or [`FeError::DimensionMismatch`].
+pub(crate) fn check_directions(
+    nodes: &[usize],
+    directions: &[Vector3<f64>],
+) -> Result<(), FeError> {
+    if nodes.len() != directions.len() {
+        return Err(FeError::DimensionMismatch {
+            what: "compliance directions",
+            expected: nodes.len(),
+            found: directions.len(),
+        });
+    }
+    Ok(())
+}
+
+/// $C$ between all columns (`slots`: block and column of each) and those from
+/// `first.1` on (blocks from `first.0` on), over the block pairs that `coupled`
+/// admits (the others are zero).
+pub(crate) fn compliance_to_new(
+    blocks: &[ReachBlock],
+    slots: &[(usize, usize)],
+    first: (usize, usize),
+    coupled: impl Fn(usize, usize) -> bool + Sync,
+) -> DMatrix<f64> {
+    let (first_block, first_slot) = first;
+    let pairs: Vec<(usize, usize)> = (0..blocks.len())
+        .flat_map(|a| (first_block..blocks.len()).map(move |b| (a, b)))
+        .filter(|&(a, b)| coupled(a, b))
+        .collect();
+    let grams: Vec<Mat<f64>> = pairs
+        .par_iter()
+        .map(|&(a, b)| gram(&blocks[a], &blocks[b]))
+        .collect();
+    let index: std::collections::HashMap<(usize, usize), usize> =
+        pairs.iter().enumerate().map(|(k, &p)| (p, k)).collect();
+    let (all, new) = (slots.len(), slots.len() - first_slot);
+    DMatrix::from_fn(all, new, |i, j| {
+        let (a, ka) = slots[i];
+        let (b, kb) = slots[first_slot + j];
+        index.get(&(a, b)).map_or(0.0, |&k| grams[k][(ka, kb)])
+    })
 }
 
 /// $W_a^\top W_b$ over the panels both blocks reach (runs of panels contiguous in both
 /// taken as one product).
-fn gram(a: &ReachBlock, b: &ReachBlock) -> Mat<f64> {
+pub(crate) fn gram(a: &ReachBlock, b: &ReachBlock) -> Mat<f64> {
     let mut c = Mat::<f64>::zeros(a.w.ncols(), b.w.ncols());
     let (mut i, mut j) = (0, 0);
     // (row in a, row in b, rows) of the current run.

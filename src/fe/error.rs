@@ -67,6 +67,10 @@ pub enum FeError {
         entry: usize,
         position: usize,
     },
+    /// The teeth of a member mesh are not copies of one sector turned about the axis
+    /// (the sector condensation needs them identical).
+    #[error("sector {sector} is not the reference sector turned about the axis: {reason}")]
+    SectorMismatch { sector: usize, reason: String },
     /// The sparse library failed in `stage` for another reason (memory, index overflow).
     #[error("sparse {stage} failed: {failure}")]
     Sparse {

@@ -14,6 +14,8 @@
 //!   averaging, principal stresses and von Mises.
 //! - [`condensation`]: compliance at flank nodes by forward substitutions restricted
 //!   to the elimination-tree reach, $C = W^\top W$, $W = L^{-1}PB$.
+//! - [`sectors`]: the same compliance for a member of identical tooth sectors, from
+//!   one sector's factor and the Schur complement on the sector interfaces.
 //! - [`memory`]: resident-memory peaks of the phases of a solve.
 //! - [`solve`]: sparse Cholesky ($LL^\top$, faer) with a reusable symbolic analysis and
 //!   multi-right-hand-side solves.
@@ -33,6 +35,7 @@ pub mod memory;
 mod node_graph;
 pub mod ordering;
 pub mod samples;
+pub mod sectors;
 pub mod solve;
 pub mod stress;
 

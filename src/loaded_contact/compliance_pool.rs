@@ -17,6 +17,7 @@ use super::LoadedContactError;
 use crate::fe::compliance::compliance_block;
 use crate::fe::condensation::FlankCondenser;
 use crate::fe::member_model::MemberModel;
+use crate::fe::sectors::SectorCondenser;
 
 /// How a member's flank compliance is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -28,6 +29,11 @@ pub enum ComplianceMethod {
     /// Full forward and back substitutions per column ([`compliance_block`]): the
     /// reference method.
     Substitution,
+    /// One tooth sector's factor and the interface Schur complement
+    /// ([`crate::fe::sectors`]), for a member of identical sectors: the same $C$ as
+    /// [`ComplianceMethod::Condensation`] without the member's factor. A caller without
+    /// a sector layout uses the condensation.
+    Sectors,
 }
 
 /// A member's flank compliance, grown column by column as positions need new nodes.
@@ -74,48 +80,43 @@ impl CompliancePool {
         self.c.len() + self.condenser.as_ref().map_or(0, |c| c.stored_values())
     }
 
+    /// The held columns, and the condenser.
+    fn parts(&mut self) -> (PoolParts<'_>, &mut Option<FlankCondenser>) {
+        (
+            (
+                &mut self.nodes,
+                &mut self.dirs,
+                &mut self.index,
+                &mut self.c,
+            ),
+            &mut self.condenser,
+        )
+    }
+
+    /// Adds the `wanted` nodes not held yet, their columns from `model`'s factor.
     pub(crate) fn ensure(
         &mut self,
         model: &MemberModel,
         wanted: impl IntoIterator<Item = (usize, Vector3<f64>)>,
     ) -> Result<(), LoadedContactError> {
-        let mut new_nodes = Vec::new();
-        let mut new_dirs = Vec::new();
-        for (n, d) in wanted {
-            if !self.index.contains_key(&n) {
-                self.index.insert(n, self.nodes.len() + new_nodes.len());
-                new_nodes.push(n);
-                new_dirs.push(d);
-            }
-        }
-        if new_nodes.is_empty() {
-            return Ok(());
-        }
-        let old = self.nodes.len();
-        self.nodes.extend_from_slice(&new_nodes);
-        self.dirs.extend_from_slice(&new_dirs);
-        let cols = match self.method {
-            ComplianceMethod::Substitution => {
-                compliance_block(model, (&self.nodes, &self.dirs), (&new_nodes, &new_dirs))?
-            }
-            ComplianceMethod::Condensation => self
-                .condenser
+        let method = self.method;
+        let (parts, condenser) = self.parts();
+        grow(parts, wanted, |all, new| match method {
+            ComplianceMethod::Substitution => compliance_block(model, all, new),
+            ComplianceMethod::Condensation | ComplianceMethod::Sectors => condenser
                 .get_or_insert_with(|| FlankCondenser::new(model))
-                .add(model, &new_nodes, &new_dirs)?,
-        };
-        if old == 0 {
-            self.c = cols;
-            return Ok(());
-        }
-        let all = self.nodes.len();
-        let mut c = DMatrix::zeros(all, all);
-        c.view_mut((0, 0), (old, old)).copy_from(&self.c);
-        c.view_mut((0, old), (all, new_nodes.len()))
-            .copy_from(&cols);
-        c.view_mut((old, 0), (new_nodes.len(), old))
-            .copy_from(&cols.view((0, 0), (old, new_nodes.len())).transpose());
-        self.c = c;
-        Ok(())
+                .add(model, new.0, new.1),
+        })
+    }
+
+    /// [`Self::ensure`] with the columns from the sector condensation `sectors` (which
+    /// must have held every column of this pool, in order).
+    pub(crate) fn ensure_sectors(
+        &mut self,
+        sectors: &mut SectorCondenser,
+        wanted: impl IntoIterator<Item = (usize, Vector3<f64>)>,
+    ) -> Result<(), LoadedContactError> {
+        grow(self.parts().0, wanted, |_, new| sectors.add(new.0, new.1))
     }
 
     /// The held nodes with their directions, in the pool's order.
@@ -154,4 +155,54 @@ impl CompliancePool {
         }
         v
     }
+}
+
+type PoolParts<'a> = (
+    &'a mut Vec<usize>,
+    &'a mut Vec<Vector3<f64>>,
+    &'a mut HashMap<usize, usize>,
+    &'a mut DMatrix<f64>,
+);
+
+/// Nodes and directions: all held (with the new ones), and the new ones.
+type Columns<'a> = (&'a [usize], &'a [Vector3<f64>]);
+
+/// Appends the new nodes of `wanted` and grows $C$ by the columns `compute(all, new)`
+/// (all rows, the new columns), keeping it symmetric.
+fn grow(
+    (nodes, dirs, index, c): PoolParts<'_>,
+    wanted: impl IntoIterator<Item = (usize, Vector3<f64>)>,
+    compute: impl FnOnce(Columns<'_>, Columns<'_>) -> Result<DMatrix<f64>, crate::fe::FeError>,
+) -> Result<(), LoadedContactError> {
+    let mut new_nodes = Vec::new();
+    let mut new_dirs = Vec::new();
+    for (n, d) in wanted {
+        if let std::collections::hash_map::Entry::Vacant(e) = index.entry(n) {
+            e.insert(nodes.len() + new_nodes.len());
+            new_nodes.push(n);
+            new_dirs.push(d);
+        }
+    }
+    if new_nodes.is_empty() {
+        return Ok(());
+    }
+    let old = nodes.len();
+    nodes.extend_from_slice(&new_nodes);
+    dirs.extend_from_slice(&new_dirs);
+    let cols = compute((nodes, dirs), (&new_nodes, &new_dirs))?;
+    if old == 0 {
+        *c = cols;
+        return Ok(());
+    }
+    let all = nodes.len();
+    let mut grown = DMatrix::zeros(all, all);
+    grown.view_mut((0, 0), (old, old)).copy_from(c);
+    grown
+        .view_mut((0, old), (all, new_nodes.len()))
+        .copy_from(&cols);
+    grown
+        .view_mut((old, 0), (new_nodes.len(), old))
+        .copy_from(&cols.view((0, 0), (old, new_nodes.len())).transpose());
+    *c = grown;
+    Ok(())
 }

@@ -35,6 +35,7 @@
 //! Units: mm, N, rad (compliances mm/N).
 
 use std::collections::HashMap;
+use std::f64::consts::TAU;
 use std::time::Instant;
 
 use nalgebra::{DMatrix, Vector3};
@@ -45,7 +46,8 @@ use crate::contact::{
 };
 use crate::fe::member_model::MemberModel;
 use crate::fe::memory::PhasePeaks;
-use crate::fe::{ElementKind, IsotropicElastic};
+use crate::fe::sectors::{SectorCondenser, SectorLayout};
+use crate::fe::{ElementKind, FeError, IsotropicElastic};
 use crate::geometry::FaceGearDrive;
 use crate::geometry::curve::Side;
 use crate::geometry::deviation::FlankDeviation;
@@ -166,6 +168,10 @@ pub enum Member {
 struct Body<'a> {
     mesh: &'a MemberMesh,
     model: Option<MemberModel>,
+    /// Its teeth as sectors (tooth n turned by n pitches) and their condensation while
+    /// held ([`ComplianceMethod::Sectors`]).
+    layout: SectorLayout,
+    sectors: Option<SectorCondenser>,
     pool: CompliancePool,
     equations: usize,
     nnz_l: usize,
@@ -173,11 +179,13 @@ struct Body<'a> {
 }
 
 impl<'a> Body<'a> {
-    fn new(mesh: &'a MemberMesh) -> Self {
+    fn new(mesh: &'a MemberMesh, teeth: u32) -> Self {
         Self {
             mesh,
             model: None,
-            pool: CompliancePool::default(),
+            layout: SectorLayout::from_teeth(&mesh.element_tooth, TAU / f64::from(teeth)),
+            sectors: None,
+            pool: CompliancePool::with_method(ComplianceMethod::Sectors),
             equations: 0,
             nnz_l: 0,
             factorizations: 0,
@@ -218,6 +226,37 @@ impl FactorContext {
         Ok(body.model.insert(model))
     }
 
+    /// Assembles and factors the member's reference sector and its interface matrix
+    /// (a factor phase); `None` when its teeth are not identical sectors.
+    fn factor_sectors(
+        &mut self,
+        body: &mut Body<'_>,
+    ) -> Result<Option<SectorCondenser>, StiffnessError> {
+        let t = Instant::now();
+        let m = body.mesh;
+        let built = PhasePeaks::measure(&mut self.memory.factor_mb, || {
+            SectorCondenser::new(
+                &m.nodes,
+                &m.elements,
+                &m.hub_nodes,
+                &body.layout,
+                &self.material,
+                self.element,
+            )
+        });
+        self.factor_seconds += t.elapsed().as_secs_f64();
+        match built {
+            Ok(c) => {
+                body.equations = c.member_equations();
+                body.nnz_l = c.nnz_l();
+                body.factorizations += 1;
+                Ok(Some(c))
+            }
+            Err(FeError::SectorMismatch { .. }) => Ok(None),
+            Err(e) => Err(e.into()),
+        }
+    }
+
     /// Adds the compliance of the `wanted` flank nodes to the member's pool; with
     /// [`FactorRetention::Release`] the factor is dropped afterwards.
     fn ensure(
@@ -229,11 +268,39 @@ impl FactorContext {
             return Ok(());
         }
         let mut wanted = wanted;
-        if body.model.is_none() && !body.pool.is_empty() {
+        let sectors = body.pool.method() == ComplianceMethod::Sectors;
+        let held = if sectors {
+            body.sectors.is_some()
+        } else {
+            body.model.is_some()
+        };
+        if !held && !body.pool.is_empty() {
             // Released: the pool is rebuilt over its nodes and the new ones.
             let held = body.pool.held();
             body.pool = CompliancePool::with_method(body.pool.method());
             wanted = held.into_iter().chain(wanted).collect();
+        }
+        if sectors {
+            let sectors = match body.sectors.take() {
+                Some(c) => Some(c),
+                None => self.factor_sectors(body)?,
+            };
+            match sectors {
+                Some(mut sectors) => {
+                    let t = Instant::now();
+                    let pool = &mut body.pool;
+                    let added = PhasePeaks::measure(&mut self.memory.condensation_mb, || {
+                        pool.ensure_sectors(&mut sectors, wanted)
+                    });
+                    self.solve_seconds += t.elapsed().as_secs_f64();
+                    if self.retention == FactorRetention::Keep {
+                        body.sectors = Some(sectors);
+                    }
+                    return Ok(added?);
+                }
+                // Not identical sectors: the monolithic condensation.
+                None => body.pool = CompliancePool::with_method(ComplianceMethod::Condensation),
+            }
         }
         let model = match body.model.take() {
             Some(model) => model,
@@ -294,8 +361,8 @@ impl<'a> ContactModel<'a> {
         )?;
         Ok(Self {
             geometry,
-            pinion: Body::new(pinion),
-            face_gear: Body::new(face_gear),
+            pinion: Body::new(pinion, drive.pinion.teeth),
+            face_gear: Body::new(face_gear, drive.pair.face_gear.teeth),
             context: FactorContext {
                 material,
                 element,
@@ -314,6 +381,7 @@ impl<'a> ContactModel<'a> {
     pub fn set_compliance_method(&mut self, method: ComplianceMethod) {
         for body in [&mut self.pinion, &mut self.face_gear] {
             body.pool = CompliancePool::with_method(method);
+            body.sectors = None;
         }
     }
 
