@@ -90,7 +90,7 @@ fn bad_input_is_rejected_naming_the_field() {
     assert!(HuntingTooth::new(28, 56, 1e6).is_ok());
     let e = HuntingTooth::new(28, 56, 1e300).unwrap_err().to_string();
     assert!(
-        e.contains("at most 1e6 rpm") && e.contains("1.000000e300"),
+        e.contains("at most 1e6 rpm") && e.contains("got 1e300"),
         "{e}"
     );
 }
@@ -102,10 +102,7 @@ fn cli_names_the_rpm_option_for_a_speed_above_the_limit() {
     let o = hunting("28/56", "2e6", &out);
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        err.contains("--rpm:") && err.contains("2.000000e6"),
-        "{err}"
-    );
+    assert!(err.contains("--rpm:") && err.contains("got 2e6"), "{err}");
     assert!(!out.exists());
 }
 

@@ -15,6 +15,7 @@ use super::{
     StiffnessSettings, WearSettings,
 };
 use crate::geometry::FaceGearDrive;
+use crate::math::{plain_number as plain, short_number as shortened};
 use crate::mesh::{MeshDensity, MeshOptions};
 
 /// Most positions over a mesh cycle of the loaded-contact stages.
@@ -200,27 +201,6 @@ pub enum SettingError {
         estimate: f64,
         budget: f64,
     },
-}
-
-/// A limit as a user writes it: `0`, `400`, `0.5`, `1e11`.
-fn plain(x: f64) -> String {
-    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
-/// A value printed back: as [`plain`], with at most six significant digits.
-fn shortened(x: f64) -> String {
-    let s = plain(x);
-    if s.len() <= 12 || !x.is_finite() {
-        return s;
-    }
-    let e = format!("{x:.5e}");
-    let (mantissa, exponent) = e.split_once('e').unwrap_or((&e, "0"));
-    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
-    format!("{mantissa}e{exponent}")
 }
 
 impl SettingError {

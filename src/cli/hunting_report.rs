@@ -3,7 +3,7 @@
 //! `n_ap`, `c_ht`, `f_m_hz`, `f_ap_hz`, `f_ht_hz` (and `f_s1_hz`, `f_s2_hz`,
 //! `meshes_per_period`).
 
-use crate::analysis::options::HuntingTooth;
+use crate::analysis::options::{ExcitationError, HuntingTooth};
 use crate::cli::CliError;
 use std::path::{Path, PathBuf};
 
@@ -43,17 +43,14 @@ pub fn run(
     create_dir: impl Fn(&Path) -> Result<(), CliError>,
 ) -> Result<(), CliError> {
     let (z1, z2) = args.teeth;
-    let h = HuntingTooth::new(z1, z2, args.rpm).map_err(|e| match e {
-        crate::analysis::options::ExcitationError::Failed { reason, .. } => {
-            let option = if reason.starts_with("rpm") {
-                "--rpm"
-            } else {
-                "--teeth"
-            };
-            CliError::Check {
-                step: "command line",
-                reason: format!("{option}: {reason}"),
-            }
+    let h = HuntingTooth::new(z1, z2, args.rpm).map_err(|e| {
+        let option = match &e {
+            ExcitationError::Invalid(v) if v.field == "rpm" => "--rpm",
+            _ => "--teeth",
+        };
+        CliError::Check {
+            step: "command line",
+            reason: format!("{option}: {e}"),
         }
     })?;
     let s = h.summary()?;

@@ -64,26 +64,25 @@ impl HuntingTooth {
     /// The figures for `z1`/`z2` teeth with the driving gear at `rpm`.
     ///
     /// # Errors
-    /// [`ExcitationError::Failed`] naming the field when a tooth number is zero or the speed is not
+    /// [`ExcitationError::Invalid`] naming the field when a tooth number is zero or the speed is not
     /// a positive finite number at most [`crate::gear_data::MAX_SPEED_RPM`].
     pub fn new(z1: u32, z2: u32, rpm: f64) -> Result<Self, ExcitationError> {
+        let invalid = |field, value, expected| {
+            ExcitationError::Invalid(crate::math::InvalidValue {
+                part: "hunting-tooth analysis",
+                field,
+                value,
+                expected,
+            })
+        };
         for (field, z) in [("z1", z1), ("z2", z2)] {
             if z == 0 {
-                return Err(ExcitationError::Failed {
-                    step: "hunting-tooth analysis",
-                    reason: format!("{field} must be a positive tooth number, got 0"),
-                });
+                return Err(invalid(field, 0.0, "a positive tooth number"));
             }
         }
-        let max_rpm = crate::gear_data::MAX_SPEED_RPM;
-        if !(rpm.is_finite() && rpm > 0.0 && rpm <= max_rpm) {
-            return Err(ExcitationError::Failed {
-                step: "hunting-tooth analysis",
-                reason: format!(
-                    "rpm must be above 0 and at most {max_rpm:e} rpm (the pair files' \
-                     speed limit), got {rpm:.6e}"
-                ),
-            });
+        if !(rpm.is_finite() && rpm > 0.0 && rpm <= crate::gear_data::MAX_SPEED_RPM) {
+            let expected = "above 0 and at most 1e6 rpm (the pair files' speed limit)";
+            return Err(invalid("rpm", rpm, expected));
         }
         let n_ap = gcd(u64::from(z1), u64::from(z2));
         let lcm = u64::from(z1) * u64::from(z2) / n_ap;

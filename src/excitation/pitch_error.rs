@@ -39,8 +39,14 @@ use std::f64::consts::TAU;
 
 const STEP: &str = "pitch deviations";
 
-fn check(reason: String) -> ExcitationError {
-    ExcitationError::Failed { step: STEP, reason }
+/// `field` with `value` outside what it must be (`expected`).
+fn invalid(field: &'static str, value: f64, expected: &'static str) -> ExcitationError {
+    ExcitationError::Invalid(crate::math::InvalidValue {
+        part: STEP,
+        field,
+        value,
+        expected,
+    })
 }
 
 /// Rounds a tolerance in µm by ISO 1328-1:2013, 5.2.3.
@@ -74,22 +80,20 @@ impl PitchTolerance {
     /// (mm), eqs. (5) and (6) of ISO 1328-1:2013.
     ///
     /// # Errors
-    /// [`ExcitationError::Failed`] naming the value outside the standard's range of application.
+    /// [`ExcitationError::Invalid`] naming the value outside the standard's range of
+    /// application.
     pub fn iso1328_2013(class: u32, d: f64, m_n: f64) -> Result<Self, ExcitationError> {
         if !(1..=11).contains(&class) {
-            return Err(check(format!(
-                "tolerance class must be 1 to 11 (ISO 1328-1:2013), got {class}"
-            )));
+            let expected = "1 to 11 (ISO 1328-1:2013)";
+            return Err(invalid("tolerance class", f64::from(class), expected));
         }
         if !(d.is_finite() && (5.0..=15000.0).contains(&d)) {
-            return Err(check(format!(
-                "reference diameter must be 5 to 15000 mm (ISO 1328-1:2013), got {d}"
-            )));
+            let expected = "5 to 15000 mm (ISO 1328-1:2013)";
+            return Err(invalid("reference diameter", d, expected));
         }
         if !(m_n.is_finite() && (0.5..=70.0).contains(&m_n)) {
-            return Err(check(format!(
-                "normal module must be 0.5 to 70 mm (ISO 1328-1:2013), got {m_n}"
-            )));
+            let expected = "0.5 to 70 mm (ISO 1328-1:2013)";
+            return Err(invalid("normal module", m_n, expected));
         }
         let step = std::f64::consts::SQRT_2.powi(class as i32 - 5);
         let f_pt = (0.001 * d + 0.4 * m_n + 5.0) * step;
@@ -117,16 +121,23 @@ impl PitchDeviations {
     /// (the first value is subtracted from all, so $F_{p0} = 0$).
     ///
     /// # Errors
-    /// [`ExcitationError::Failed`] when fewer than 3 teeth are given or a value is not finite.
+    /// [`ExcitationError::TooFew`] when fewer than 3 teeth are given,
+    /// [`ExcitationError::NotFinite`] when a value is not finite.
     pub fn from_measured(cumulative: &[f64]) -> Result<Self, ExcitationError> {
         if cumulative.len() < 3 {
-            return Err(check(format!(
-                "a measured set needs one F_pk per tooth (at least 3), got {}",
-                cumulative.len()
-            )));
+            return Err(ExcitationError::TooFew {
+                part: STEP,
+                field: "F_pk (one per tooth)",
+                got: cumulative.len(),
+                min: 3,
+            });
         }
         if let Some(k) = cumulative.iter().position(|v| !v.is_finite()) {
-            return Err(check(format!("F_pk of tooth {k} is not a finite number")));
+            return Err(ExcitationError::NotFinite {
+                part: STEP,
+                field: "F_pk (one per tooth)",
+                index: k,
+            });
         }
         let datum = cumulative[0];
         Ok(Self {
@@ -138,20 +149,26 @@ impl PitchDeviations {
     /// documentation).
     ///
     /// # Errors
-    /// [`ExcitationError::Failed`] when `teeth` < 3 or a tolerance is not positive.
+    /// [`ExcitationError::TooFew`] when `teeth` < 3, [`ExcitationError::Invalid`] when a
+    /// tolerance is not positive.
     pub fn generate(
         teeth: usize,
         tolerance: &PitchTolerance,
         seed: u64,
     ) -> Result<Self, ExcitationError> {
         if teeth < 3 {
-            return Err(check(format!("teeth must be at least 3, got {teeth}")));
+            return Err(ExcitationError::TooFew {
+                part: STEP,
+                field: "teeth",
+                got: teeth,
+                min: 3,
+            });
         }
         let (f_pt, cap_f_p) = (tolerance.single, tolerance.cumulative);
-        if !(f_pt > 0.0 && cap_f_p > 0.0 && f_pt.is_finite() && cap_f_p.is_finite()) {
-            return Err(check(format!(
-                "tolerances must be positive, got f_pT = {f_pt} mm, F_pT = {cap_f_p} mm"
-            )));
+        for (field, v) in [("f_pT (mm)", f_pt), ("F_pT (mm)", cap_f_p)] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(invalid(field, v, "positive and finite"));
+            }
         }
         let mut rng = SplitMix64::new(seed);
         let phase = TAU * rng.next_f64();

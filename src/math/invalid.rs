@@ -5,7 +5,7 @@
 
 /// An input constant out of its range.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-#[error("{part}: {field} must be {expected}, got {value}")]
+#[error("{part}: {field} must be {expected}, got {}", super::short_number(*.value))]
 pub struct InvalidValue {
     /// The part of the model (`lubrication`, `shaft element`, `bearing`).
     pub part: &'static str,
