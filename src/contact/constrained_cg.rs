@@ -44,6 +44,14 @@
 //! flops, sequential). If it does not settle, the CG iterate is returned with its
 //! forces rescaled to the exact moment, and its residual reported.
 //!
+//! ## Warm start ([`solve_constrained_cg_from`])
+//! From the forces of a neighbouring problem (the same grid one wear stage earlier),
+//! the polish runs first from their support: when it settles, its answer satisfies
+//! every condition above, which the problem's one solution alone does, so it is the
+//! cold start's answer (the same final set gives the same equality solve, to the
+//! bit) without the CG. If it does not settle, the CG starts from those forces,
+//! rescaled to the moment, instead of the uniform start.
+//!
 //! ## Determinism
 //! As [`super::problem`]: sequential sums, thread-count independent products.
 
@@ -108,7 +116,43 @@ pub fn solve_constrained_cg(
 ) -> Result<ContactSolution, ContactSolveError> {
     validate_problem(problem)?;
     validate_options(options)?;
+    run_cg(problem, options, CgState::new(problem))
+}
+
+/// [`solve_constrained_cg`] warm-started from the forces `start`, one per point (module
+/// doc, "Warm start"): the polish from their support, else the CG from them.
+pub fn solve_constrained_cg_from(
+    problem: &ContactProblem<'_>,
+    options: &CgOptions,
+    start: &[f64],
+) -> Result<ContactSolution, ContactSolveError> {
+    validate_problem(problem)?;
+    validate_options(options)?;
+    if start.len() != problem.gaps.len() || !start.iter().all(|f| f.is_finite()) {
+        return Err(ContactSolveError::InvalidOption {
+            field: "start",
+            value: start.len() as f64,
+            reason: "one finite force per point is needed",
+        });
+    }
+    if start.iter().any(|&f| f > 0.0) {
+        let mut ax = vec![0.0; start.len()];
+        symmetric_matvec(problem.compliance, start, &mut ax);
+        if let Some(solution) = polish(problem, start, options.tolerance * max_abs(&ax), 0) {
+            return Ok(solution);
+        }
+    }
     let mut cg = CgState::new(problem);
+    cg.start_from(start);
+    run_cg(problem, options, cg)
+}
+
+/// The CG iterations from `cg`, then the polish.
+fn run_cg(
+    problem: &ContactProblem<'_>,
+    options: &CgOptions,
+    mut cg: CgState,
+) -> Result<ContactSolution, ContactSolveError> {
     let mut converged = false;
     let mut iterations = 0;
     loop {
@@ -181,6 +225,21 @@ impl<'a> CgState<'a> {
             g_old: 1.0,
             count: 0,
             theta: 0.0,
+        }
+    }
+
+    /// The start $x_i = h_i F_i$ from the forces `forces` (negative ones taken as 0),
+    /// rescaled to the moment; the uniform start kept when they carry none.
+    fn start_from(&mut self, forces: &[f64]) {
+        let x: Vec<f64> = forces
+            .iter()
+            .zip(self.h)
+            .map(|(f, h)| (h * f).max(0.0))
+            .collect();
+        let total: f64 = x.iter().sum();
+        if total > 0.0 && total.is_finite() {
+            let scale = self.moment / total;
+            self.x = x.iter().map(|xi| xi * scale).collect();
         }
     }
 
@@ -478,6 +537,70 @@ mod tests {
     }
 
     type DVectorF = nalgebra::DVector<f64>;
+
+    #[test]
+    fn warm_starts_give_the_cold_answer() {
+        // Each random problem is solved cold, then again with its gaps worn by up to
+        // 0.5 um (a wear stage): warm from the cold answer of the unworn problem, from a
+        // poor start (all the load on the last point), and cold; all three must agree
+        // with the primal active-set method on the worn problem.
+        let mut rng = Rng(0x2f6b_1d3a_95c4_e807);
+        let (mut polished, mut fell_back) = (0, 0);
+        for case in 0..16 {
+            let m = 8 + (case * 52) / 15;
+            let r = random_problem(&mut rng, m, 2 + case % 2);
+            let p = ContactProblem {
+                compliance: &r.a,
+                gaps: &r.g0,
+                levers: &r.h,
+                moment: r.moment,
+            };
+            let options = CgOptions::default();
+            let before = solve_constrained_cg(&p, &options).unwrap();
+            let again = solve_constrained_cg_from(&p, &options, &before.forces).unwrap();
+            assert_eq!(again.forces, before.forces, "case {case}: the same problem");
+            let worn: Vec<f64> = r.g0.iter().map(|g| g + rng.range(0.0, 5e-4)).collect();
+            let q = ContactProblem { gaps: &worn, ..p };
+            let cold = solve_constrained_cg(&q, &options).unwrap();
+            let mut poor = vec![0.0; m];
+            poor[m - 1] = 1.0;
+            let reference = solve_active_set(
+                &q,
+                &ActiveSetOptions {
+                    gap_tolerance: 1e-14,
+                },
+            )
+            .unwrap();
+            let fmax = reference.forces.iter().fold(0.0f64, |a, b| a.max(*b));
+            for start in [&before.forces, &poor] {
+                let warm = solve_constrained_cg_from(&q, &options, start).unwrap();
+                check_kkt(&q, &warm);
+                if warm.iterations == 0 {
+                    polished += 1;
+                } else {
+                    fell_back += 1;
+                }
+                for i in 0..m {
+                    crate::assert_near!(warm.forces[i], cold.forces[i], 1e-12 * fmax);
+                    crate::assert_near!(warm.forces[i], reference.forces[i], 1e-8 * fmax);
+                }
+                crate::assert_near!(warm.theta, reference.theta, rel = 1e-8);
+            }
+        }
+        eprintln!("{polished} warm solves settled by the polish, {fell_back} ran the CG");
+        assert!(
+            polished >= 8,
+            "only {polished} warm starts settled by the polish"
+        );
+        let bad = ContactProblem {
+            compliance: &DMatrix::identity(2, 2),
+            gaps: &[0.0, 0.0],
+            levers: &[1.0, 1.0],
+            moment: 1.0,
+        };
+        let err = solve_constrained_cg_from(&bad, &CgOptions::default(), &[1.0]).unwrap_err();
+        assert!(err.to_string().contains("start"), "{err}");
+    }
 
     #[test]
     fn random_problems_match_the_primal_active_set_method() {

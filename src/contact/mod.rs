@@ -26,11 +26,13 @@ mod problem;
 mod solver;
 
 pub use active_set::{ActiveSetOptions, solve_active_set};
-pub use constrained_cg::{CgOptions, POLISH_ROUNDS, solve_constrained_cg};
+pub use constrained_cg::{
+    CgOptions, POLISH_ROUNDS, solve_constrained_cg, solve_constrained_cg_from,
+};
 pub use half_space::{UniformGridInfluence, boussinesq, love_rectangle};
 pub use hertz::{
     ContactMaterial, HertzContact, HertzError, HertzInput, approach_ellipse,
     checked_contact_modulus, contact_modulus, hertz_elliptical,
 };
 pub use problem::{ContactProblem, ContactSolution, ContactSolveError};
-pub use solver::{ContactSolver, solve_contact};
+pub use solver::{ContactSolver, solve_contact, solve_contact_from};

@@ -10,7 +10,7 @@
 //!   active set's one-point steps would be thousands of factor updates.
 
 use super::active_set::{ActiveSetOptions, solve_active_set};
-use super::constrained_cg::{CgOptions, solve_constrained_cg};
+use super::constrained_cg::{CgOptions, solve_constrained_cg, solve_constrained_cg_from};
 use super::problem::{ContactProblem, ContactSolution, ContactSolveError};
 
 /// Which algorithm solves the contact problem, with its options.
@@ -54,5 +54,21 @@ pub fn solve_contact(
     match solver {
         ContactSolver::ActiveSet(options) => solve_active_set(problem, options),
         ContactSolver::ConstrainedCg(options) => solve_constrained_cg(problem, options),
+    }
+}
+
+/// [`solve_contact`] warm-started from the forces `start` (one per point) of a
+/// neighbouring problem: the constrained CG's polish from their support
+/// ([`solve_constrained_cg_from`]); the active set ignores them. `None`: the cold start.
+pub fn solve_contact_from(
+    problem: &ContactProblem<'_>,
+    solver: &ContactSolver,
+    start: Option<&[f64]>,
+) -> Result<ContactSolution, ContactSolveError> {
+    match (solver, start) {
+        (ContactSolver::ConstrainedCg(options), Some(start)) => {
+            solve_constrained_cg_from(problem, options, start)
+        }
+        _ => solve_contact(problem, solver),
     }
 }

@@ -15,7 +15,7 @@ use super::grid::{GridPoint, GridSetup, GridSpacing, PinionFaceIndex, PositionGr
 use super::options::{BodyModel, LocalModel, LtcaOptions, PairSelection};
 use super::path::PathTable;
 use super::result::{LoadedCycle, LoadedPoint, LoadedPosition, PairShare};
-use crate::contact::{ContactProblem, UniformGridInfluence, solve_contact};
+use crate::contact::{ContactProblem, UniformGridInfluence, solve_contact_from};
 use crate::fe::member_model::MemberModel;
 use crate::fe::{ElementKind, IsotropicElastic};
 use crate::geometry::FaceGearDrive;
@@ -233,10 +233,24 @@ impl<'a> LtcaModel<'a> {
 
     /// The loaded contact over the cycle with the flanks worn by `deviation`.
     pub fn solve_cycle(&self, deviation: &dyn FlankDeviation) -> Result<LoadedCycle, LtcaError> {
+        self.solve_cycle_from(deviation, None)
+    }
+
+    /// [`Self::solve_cycle`] with each position's contact solve warm-started from the
+    /// forces of `previous` (a cycle of this model on nearby flanks, e.g. the last wear
+    /// stage's; [`Self::solve_position_from`]).
+    pub fn solve_cycle_from(
+        &self,
+        deviation: &dyn FlankDeviation,
+        previous: Option<&LoadedCycle>,
+    ) -> Result<LoadedCycle, LtcaError> {
         let t = Instant::now();
         let positions = (0..self.positions.len())
             .into_par_iter()
-            .map(|k| self.solve_position(k, deviation))
+            .map(|k| {
+                let start = previous.and_then(|c| c.positions.get(k));
+                self.solve_position_from(k, deviation, start)
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(LoadedCycle {
             torque: self.options.torque,
@@ -252,8 +266,29 @@ impl<'a> LtcaModel<'a> {
         k: usize,
         deviation: &dyn FlankDeviation,
     ) -> Result<LoadedPosition, LtcaError> {
+        self.solve_position_from(k, deviation, None)
+    }
+
+    /// [`Self::solve_position`] with the contact solve warm-started from the forces of
+    /// `previous` (this model's position `k` on nearby flanks), taken at the same grid
+    /// points ([`crate::contact::solve_contact_from`]: the exact polish from their
+    /// support, the same answer as the cold start). A `previous` of another grid is
+    /// ignored.
+    pub fn solve_position_from(
+        &self,
+        k: usize,
+        deviation: &dyn FlankDeviation,
+        previous: Option<&LoadedPosition>,
+    ) -> Result<LoadedPosition, LtcaError> {
         let pos = &self.positions[k];
         let grid = &pos.grid;
+        let previous_forces = previous
+            .filter(|p| p.phi1 == grid.phi1 && p.points.iter().all(|q| q.index < grid.points.len()))
+            .map(|p| {
+                let mut f = vec![0.0; grid.points.len()];
+                p.points.iter().for_each(|q| f[q.index] = q.force);
+                f
+            });
         let gaps: Vec<Option<PointGap>> = grid
             .points
             .iter()
@@ -293,12 +328,14 @@ impl<'a> LtcaModel<'a> {
                 levers: &levers,
                 moment: self.options.torque,
             };
-            let sol = solve_contact(&problem, &self.options.solver).map_err(|source| {
-                LtcaError::Solve {
+            let start: Option<Vec<f64>> = previous_forces
+                .as_ref()
+                .map(|f| subset.iter().map(|&i| f[i]).collect());
+            let sol = solve_contact_from(&problem, &self.options.solver, start.as_deref())
+                .map_err(|source| LtcaError::Solve {
                     position: k,
                     source,
-                }
-            })?;
+                })?;
             let h_max = levers.iter().copied().fold(0.0, f64::max);
             let approach = (sol.theta - theta0) * h_max;
             if approach >= 0.9 * cutoff {

@@ -58,15 +58,25 @@ impl<'m, 'a> LoadedWear<'m, 'a> {
         }
     }
 
+    /// The loaded cycle on the flanks `map`: the last one when it was solved on the
+    /// same flanks (the new flanks' report and first stage, a report at a stage's end),
+    /// else solved warm-started from the last one's forces (the flanks move by at most
+    /// a stage's wear threshold between solves).
     fn solve(
         &mut self,
         map: &WearMap,
         stage: usize,
         cycles: f64,
     ) -> Result<&LoadedCycle, WearError> {
+        if self.last.as_ref().is_some_and(|(m, _)| m == map) {
+            return Ok(&self.last.as_ref().expect("checked").1);
+        }
         let cycle = self
             .model
-            .solve_cycle(&SumDeviation::new(self.modification, map))
+            .solve_cycle_from(
+                &SumDeviation::new(self.modification, map),
+                self.last.as_ref().map(|(_, c)| c),
+            )
             .map_err(|e| WearError::LoadedContact {
                 stage,
                 cycles,
