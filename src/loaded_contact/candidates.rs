@@ -137,6 +137,22 @@ pub struct FlankSet {
     pub max_edge: f64,
 }
 
+#[cfg(test)]
+impl FlankSet {
+    /// The flanks of the faces `faces` alone, without their nodes' data (the tests of
+    /// the half-space correction, which reads only the faces).
+    pub(crate) fn from_faces(faces: Vec<[usize; 4]>) -> Self {
+        Self {
+            nodes: Vec::new(),
+            index: HashMap::new(),
+            face_tooth: vec![0; faces.len()],
+            faces,
+            node_faces: HashMap::new(),
+            max_edge: 0.0,
+        }
+    }
+}
+
 impl FlankSet {
     /// The working flanks of `side`.
     pub fn new(mesh: &MemberMesh, side: Side) -> Self {

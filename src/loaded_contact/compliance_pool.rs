@@ -41,6 +41,21 @@ pub(crate) struct CompliancePool {
     c: DMatrix<f64>,
 }
 
+#[cfg(test)]
+impl CompliancePool {
+    /// A pool holding the compliance `c` between the nodes `nodes` (slot order).
+    pub(crate) fn from_matrix(nodes: Vec<usize>, c: DMatrix<f64>) -> Self {
+        let index = nodes.iter().enumerate().map(|(s, &n)| (n, s)).collect();
+        Self {
+            dirs: vec![Vector3::zeros(); nodes.len()],
+            index,
+            c,
+            nodes,
+            ..Self::default()
+        }
+    }
+}
+
 impl CompliancePool {
     /// An empty pool computing its columns by `method`.
     pub(crate) fn with_method(method: ComplianceMethod) -> Self {

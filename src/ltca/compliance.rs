@@ -40,7 +40,7 @@ use crate::loaded_contact::half_space_correction::{
 use crate::loaded_contact::{CompliancePool, FlankSet};
 
 /// The compliance data of one position.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 pub(crate) struct PositionCompliance {
     pub pinion: Option<MemberCoupling>,
     pub face_gear: Option<MemberCoupling>,
