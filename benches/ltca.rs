@@ -1,4 +1,5 @@
-//! Face-gear LTCA: one position after the model (compliances) is built, new flanks and
+//! Face-gear LTCA: the model's set-up (FE factorization, grids, compliances), one
+//! position after the model is built, new flanks and
 //! with the pinion modified (`[pinion.modifications]`), and the whole
 //! 15e7-cycle wear life on the default pair at the `run` density, beside the Hertz
 //! wear life as the baseline of the same go.
@@ -37,6 +38,13 @@ fn bench(c: &mut Criterion) {
     let model = LtcaModel::new(&drive, &tca, &pinion, &face_gear, &options).unwrap();
     let mut g = c.benchmark_group("ltca");
     g.sample_size(10);
+    // The set-up: FE assembly and factorization of both members, the grids, the FE
+    // compliance at their nodes; the half-space correction's entries are computed by
+    // the first solve that uses them, so `one_position` below (after its first
+    // iteration) times the solve alone.
+    g.bench_function("setup", |b| {
+        b.iter(|| LtcaModel::new(&drive, &tca, &pinion, &face_gear, &options).unwrap())
+    });
     g.bench_function("one_position", |b| {
         b.iter(|| model.solve_position(0, &NewFlanks).unwrap())
     });
