@@ -38,11 +38,18 @@
 //! ## Solving for the shape
 //! With $K - E = \tfrac{e^2}{3}R_D(0,k^2,1)$ and $K = R_F(0,k^2,1)$ (DLMF §19.25(i),
 //! see [`crate::math::elliptic`]) the shape equation becomes
-//! $$\frac{B}{A} = \frac{3R_F(0,k^2,1)/R_D(0,k^2,1) - 1}{k^2},$$
-//! which has no $0/0$ as $k \to 1$ and needs no $1 - k^2$ rounding as $k \to 0$. It is
-//! solved for $\ln k \in [\ln(1/(2B/A)),\, 0]$ by Brent's method (a sign change is
-//! guaranteed there), so $k$ is found to a *relative* accuracy of about $10^{-13}$ for
-//! curvature ratios up to $10^6$ and beyond (face gears have $B/A \approx 500$).
+//! $$\frac{B}{A} = \frac{3R_F(0,k^2,1)/R_D(0,k^2,1) - 1}{k^2} = \frac{K - D}{D k^2},
+//!   \qquad D = \frac{K - E}{e^2},$$
+//! which has no $0/0$ as $k \to 1$ and needs no $1 - k^2$ rounding as $k \to 0$.
+//! $K$ and $D$ come from the arithmetic-geometric mean started at $k$ itself
+//! ([`crate::math::elliptic::complete_integrals_of_complement`], 7 square roots at
+//! $k = 0.02$). The equation is solved for $\ln k \in [\ln(1/(2B/A)),\, 0]$ (a sign
+//! change is guaranteed there) by Newton's method with the analytic slope, started
+//! from Hamrock & Brewe's fit and safeguarded by bisection, to rounding: $k$ to a
+//! relative accuracy of a few $10^{-16}$ for curvature ratios up to $10^9$ (face gears
+//! have $B/A \approx 450$), in 5 steps there. (Brent's method on Carlson's duplication,
+//! used before, stopped at $10^{-13}$ in $\ln k$, so its results differ from these by
+//! less than that; it took 65 % of `benches/tca_cycle.rs`, about 11 us a position.)
 //!
 //! ## Nearly circular contact
 //! For $B/A - 1 \le$ [`CIRCULAR_RATIO_TOL`] the circular closed form (the limit
@@ -57,8 +64,9 @@
 //! $2\sqrt{2\delta/\kappa_2}$ (major) and $2\sqrt{2\delta/\kappa_1}$ (minor), as in
 //! Litvin's contact-ellipse construction: [`approach_ellipse`].
 
-use crate::math::tolerance::ROOT_TOL;
-use crate::math::{RootError, brent, carlson_rd, carlson_rf};
+use crate::math::RootError;
+use crate::math::elliptic::complete_integrals_of_complement;
+use crate::math::tolerance::MAX_ITERATIONS;
 use std::f64::consts::PI;
 
 /// Curvature ratios with $B/A - 1$ at or below this are solved as circular contacts.
@@ -258,12 +266,7 @@ pub fn hertz_elliptical(input: &HertzInput) -> Result<HertzContact, HertzError> 
         }
     } else {
         let k = axis_ratio(ratio)?;
-        let (k_int, e_int) =
-            complete_integrals_of_axis_ratio(k).map_err(|source| HertzError::NoConvergence {
-                step: STEP_SHAPE,
-                curvature_ratio: ratio,
-                source,
-            })?;
+        let (k_int, e_int) = complete_integrals_of_axis_ratio(k);
         let b = (3.0 * k * e_int * load / (2.0 * PI * contact_modulus * sum)).cbrt();
         let a = b / k;
         let p_max = 3.0 * load / (2.0 * PI * a * b);
@@ -318,42 +321,94 @@ pub fn approach_ellipse(curvature_1: f64, curvature_2: f64, approach: f64) -> (f
 const STEP_SHAPE: &str = "Hertz contact ellipse shape b/a";
 
 /// $k = b/a \in (0, 1)$ solving $B/A = (3R_F(0,k^2,1)/R_D(0,k^2,1) - 1)/k^2$ for
-/// `ratio` $= B/A > 1$, by Brent's method in $\ln k$.
+/// `ratio` $= B/A > 1$: Newton's method in $t = \ln k$ with the analytic slope
+/// ([`shape_and_slope`]), from Hamrock & Brewe's fit $a/b \approx 1.0339\,(B/A)^{0.636}$
+/// (B. J. Hamrock, D. Brewe, *Simplified solution for stresses and deformations*, ASME
+/// J. Lubr. Technol. 105 (1983) 171-177), safeguarded by bisection in the bracket
+/// $[\ln(1/(2B/A)), 0]$ (the root lies inside it, module documentation). Converged
+/// when a Newton step is below [`SHAPE_STEP_TOL`] (the error left is the square of
+/// that step times a factor of order one, i.e. rounding) or the bracket is down to
+/// rounding.
 fn axis_ratio(ratio: f64) -> Result<f64, HertzError> {
-    let fail = |source| HertzError::NoConvergence {
+    let (mut lo, mut hi) = ((0.5 / ratio).ln(), 0.0);
+    let guess = -(1.0339f64.ln()) - 0.636 * ratio.ln();
+    let mut t = if guess > lo && guess < hi {
+        guess
+    } else {
+        0.5 * (lo + hi)
+    };
+    for _ in 0..MAX_ITERATIONS {
+        let (shape, slope) = shape_and_slope(t.exp());
+        let f = shape - ratio;
+        if !f.is_finite() {
+            return Err(HertzError::NoConvergence {
+                step: STEP_SHAPE,
+                curvature_ratio: ratio,
+                source: RootError::InvalidInput {
+                    step: STEP_SHAPE,
+                    reason: format!("non-finite shape function at ln(b/a) = {t}"),
+                },
+            });
+        }
+        // B/A falls as k = b/a grows.
+        if f > 0.0 {
+            lo = t;
+        } else if f < 0.0 {
+            hi = t;
+        } else {
+            return Ok(t.exp());
+        }
+        let newton = t - f / slope;
+        if newton > lo && newton < hi {
+            let step = newton - t;
+            t = newton;
+            if step.abs() <= SHAPE_STEP_TOL {
+                return Ok(t.exp());
+            }
+        } else if hi - lo <= 4.0 * f64::EPSILON * lo.abs().max(1.0) {
+            // The bracket is down to rounding (the Newton step fell outside it).
+            return Ok(t.exp());
+        } else {
+            t = 0.5 * (lo + hi);
+        }
+    }
+    Err(HertzError::NoConvergence {
         step: STEP_SHAPE,
         curvature_ratio: ratio,
-        source,
-    };
-    // f(ln k) = B/A(k) - ratio: f(0) = 1 - ratio < 0, and B/A(k) ~ 1/(k^2 (ln(4/k) - 1))
-    // as k -> 0 exceeds `ratio` at k = 1/(2 ratio).
-    let t_lo = (0.5 / ratio).ln();
-    let t = brent(
-        STEP_SHAPE,
-        |t| curvature_ratio_of_axis_ratio(t.exp()).unwrap_or(f64::NAN) - ratio,
-        t_lo,
-        0.0,
-        ROOT_TOL,
-    )
-    .map_err(fail)?;
-    Ok(t.exp())
+        source: RootError::NoConvergence {
+            step: STEP_SHAPE,
+            iters: MAX_ITERATIONS,
+            residual: hi - lo,
+        },
+    })
 }
 
-/// $B/A$ of a contact ellipse with axis ratio $k = b/a$.
-fn curvature_ratio_of_axis_ratio(k: f64) -> Result<f64, RootError> {
+/// A Newton step in $\ln(b/a)$ below this ends the shape solve: the next step would
+/// be about its square, far below rounding.
+const SHAPE_STEP_TOL: f64 = 1e-12;
+
+/// $B/A$ of a contact ellipse with axis ratio $k = b/a$ and its slope
+/// $d(B/A)/d\ln k$. With $K = R_F(0,k^2,1)$ and $D = R_D(0,k^2,1)/3 = (K-E)/e^2$
+/// ([`complete_integrals_of_complement`]), $B/A = (K - D)/(D k^2)$, and
+/// $dK/dk = -(K - D)/k$, $dD/dk = (kD - (K-D)/k)/e^2$ (from DLMF 19.4.1 with
+/// $m = e^2 = 1 - k^2$).
+fn shape_and_slope(k: f64) -> (f64, f64) {
+    let (kk, d) = complete_integrals_of_complement(k);
     let k2 = k * k;
-    let rf = carlson_rf(0.0, k2, 1.0)?;
-    let rd = carlson_rd(0.0, k2, 1.0)?;
-    Ok((3.0 * rf / rd - 1.0) / k2)
+    let n = kk - d;
+    let m = (1.0 - k) * (1.0 + k);
+    let dk = -n / k;
+    let dd = (k * d - n / k) / m;
+    let den = d * k2;
+    let ds_dk = ((dk - dd) * den - n * (dd * k2 + 2.0 * k * d)) / (den * den);
+    (n / den, k * ds_dk)
 }
 
-/// $(K(e^2), E(e^2))$ for $e^2 = 1 - k^2$, from $R_F$ and $R_D$ at $k^2$ directly.
-fn complete_integrals_of_axis_ratio(k: f64) -> Result<(f64, f64), RootError> {
-    let k2 = k * k;
-    let e2 = (1.0 - k) * (1.0 + k);
-    let rf = carlson_rf(0.0, k2, 1.0)?;
-    let rd = carlson_rd(0.0, k2, 1.0)?;
-    Ok((rf, rf - e2 / 3.0 * rd))
+/// $(K(e^2), E(e^2))$ for $e^2 = 1 - k^2$: $E = K - e^2 D$
+/// ([`complete_integrals_of_complement`]).
+fn complete_integrals_of_axis_ratio(k: f64) -> (f64, f64) {
+    let (kk, d) = complete_integrals_of_complement(k);
+    (kk, kk - (1.0 - k) * (1.0 + k) * d)
 }
 
 #[cfg(test)]
@@ -361,43 +416,63 @@ mod tests {
     use super::*;
     use crate::math::{ellip_e, ellip_k};
 
+    /// $B/A$ of the axis ratio $k$ by Carlson's duplication (the former solver's
+    /// shape function), the reference of the AGM's.
+    fn carlson_shape(k: f64) -> f64 {
+        let k2 = k * k;
+        let rf = crate::math::carlson_rf(0.0, k2, 1.0).unwrap();
+        let rd = crate::math::carlson_rd(0.0, k2, 1.0).unwrap();
+        (3.0 * rf / rd - 1.0) / k2
+    }
+
     #[test]
     fn shape_equation_matches_legendre_form() {
-        // (3 R_F / R_D - 1) / k^2 against [(a/b)^2 E - K] / (K - E) with K(m), E(m).
-        for k in [0.9, 0.5, 0.1, 0.01] {
+        // (K - D) / (D k^2) by the AGM against [(a/b)^2 E - K] / (K - E) with K(m), E(m)
+        // by Carlson's duplication, and against (3 R_F / R_D - 1) / k^2.
+        for k in [0.9, 0.5, 0.1, 0.021_774, 0.01, 3.4595e-4] {
             let m = 1.0 - k * k;
             let (kk, ee) = (ellip_k(m).unwrap(), ellip_e(m).unwrap());
             let legendre = (ee / (k * k) - kk) / (kk - ee);
-            crate::assert_near!(
-                curvature_ratio_of_axis_ratio(k).unwrap(),
-                legendre,
-                rel = 1e-12
-            );
+            let (shape, slope) = shape_and_slope(k);
+            crate::assert_near!(shape, legendre, rel = 1e-10);
+            crate::assert_near!(shape, carlson_shape(k), rel = 1e-14);
+            // The slope d(B/A)/d ln k against a central difference of the shape.
+            let h = 1e-5_f64;
+            let fd = (carlson_shape(k * h.exp()) - carlson_shape(k * (-h).exp())) / (2.0 * h);
+            crate::assert_near!(slope, fd, rel = 1e-8);
         }
-        crate::assert_near!(curvature_ratio_of_axis_ratio(1.0).unwrap(), 1.0, 1e-15);
+        crate::assert_near!(shape_and_slope(1.0).0, 1.0, 1e-15);
     }
 
     #[test]
     fn axis_ratio_solves_the_shape_equation_over_the_range() {
-        for ratio in [1.0 + 2e-9, 1.0 + 1e-6, 1.5, 13.928, 500.0, 1e4, 1e6] {
+        for ratio in [
+            1.0 + 2e-9,
+            1.0 + 1e-6,
+            1.5,
+            13.928,
+            444.0,
+            500.0,
+            1e4,
+            1e6,
+            1e9,
+        ] {
             let k = axis_ratio(ratio).unwrap();
             assert!(k > 0.0 && k < 1.0, "ratio {ratio}: k = {k}");
-            crate::assert_near!(
-                curvature_ratio_of_axis_ratio(k).unwrap(),
-                ratio,
-                rel = 1e-11
-            );
+            // The residual in Carlson's form: B/A is found to rounding (its slope in
+            // ln k is about -2 B/A, so 1e-14 relative in B/A is 5e-15 in k).
+            crate::assert_near!(carlson_shape(k), ratio, rel = 1e-13);
         }
         // mpmath 1.3.0 (30 digits, bisection on the Legendre form): B/A = 500 and 1e6.
         crate::assert_near!(
             axis_ratio(500.0).unwrap(),
             0.021_774_081_019_543_5,
-            rel = 1e-12
+            rel = 1e-14
         );
         crate::assert_near!(
             axis_ratio(1e6).unwrap(),
             3.459_500_384_477_39e-4,
-            rel = 1e-12
+            rel = 1e-14
         );
     }
 

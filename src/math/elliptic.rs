@@ -47,6 +47,18 @@
 //! Boost.Math `ellint_rd`), which only adds margin. The series coefficients were checked
 //! against two independent implementations (Boost.Math, GeographicLib) and the results
 //! against Carlson's published check values and mpmath.
+//!
+//! ## Complete integrals by the AGM (DLMF §19.8(i))
+//! For the complementary modulus $k' = \sqrt{1-m}$ given directly (the Hertz ellipse's
+//! axis ratio $b/a$), [`complete_integrals_of_complement`] runs the arithmetic-geometric
+//! mean $a_0 = 1$, $b_0 = k'$, $a_{n+1} = (a_n + b_n)/2$, $b_{n+1} = \sqrt{a_n b_n}$,
+//! $c_{n+1} = (a_n - b_n)/2 = c_n^2/(4a_{n+1})$, $c_0^2 = m$: $K = \pi/(2a_N)$
+//! (DLMF 19.8.5) and $E = K\,(1 - \sum_{n\ge0} 2^{n-1}c_n^2)$ (DLMF 19.8.6). It
+//! returns $D = (K - E)/m = R_D(0, k'^2, 1)/3$ summed as
+//! $D = K(\tfrac12 + \sum_{n\ge1} 2^{n-1} w_n)$ with $w_n = c_n^2/m$,
+//! $w_1 = (1-k')/(4(1+k'))$, $w_{n+1} = w_n c_n^2/(16a_{n+1}^2)$, so that nothing
+//! cancels as $m \to 0$. The iteration converges quadratically (7 steps at
+//! $k' = 0.02$, against about 12 duplications for each of $R_F$ and $R_D$).
 
 use super::roots::RootError;
 use super::tolerance::MAX_ITERATIONS;
@@ -179,6 +191,49 @@ pub fn ellip_e(m: f64) -> Result<f64, RootError> {
     check_parameter("complete elliptic integral E(m)", m)?;
     let y = 1.0 - m;
     Ok(carlson_rf(0.0, y, 1.0)? - m / 3.0 * carlson_rd(0.0, y, 1.0)?)
+}
+
+/// $(K, D)$ of the complete integrals for the complementary modulus $k' = $ `k_c`
+/// ($m = 1 - k'^2$, $0 < k' \le 1$): $K = R_F(0, k'^2, 1)$ and
+/// $D = (K - E)/m = R_D(0, k'^2, 1)/3$, by the AGM (module documentation). Accurate to
+/// a few units in the last place; no validation (a `k_c` outside $(0, 1]$ gives a
+/// meaningless or non-finite result).
+///
+/// # Example
+/// ```
+/// use facegear::math::elliptic::{carlson_rd, carlson_rf, complete_integrals_of_complement};
+///
+/// let k_c = 0.3_f64;
+/// let (k, d) = complete_integrals_of_complement(k_c);
+/// let y = k_c * k_c;
+/// assert!((k / carlson_rf(0.0, y, 1.0)? - 1.0).abs() < 1e-14);
+/// assert!((d / (carlson_rd(0.0, y, 1.0)? / 3.0) - 1.0).abs() < 1e-14);
+/// # Ok::<(), facegear::math::roots::RootError>(())
+/// ```
+pub fn complete_integrals_of_complement(k_c: f64) -> (f64, f64) {
+    let (mut a, mut b) = (1.0, k_c);
+    // c_1 and w_1 = c_1^2 / m, m = (1 - k')(1 + k').
+    let mut c = 0.5 * (1.0 - k_c);
+    let mut w = (1.0 - k_c) / (4.0 * (1.0 + k_c));
+    let mut weight = 1.0; // 2^{n-1} for n = 1
+    let mut sum = 0.5; // the n = 0 term 2^{-1} c_0^2 / m
+    for _ in 0..MAX_ITERATIONS {
+        sum += weight * w;
+        let a_next = 0.5 * (a + b);
+        b = (a * b).sqrt();
+        a = a_next;
+        if weight * w <= 0.25 * f64::EPSILON * sum {
+            break;
+        }
+        // c_{n+1} = c_n^2 / (4 a_{n+1}) = c_n^2 / (2 (a_n + b_n)),
+        // w_{n+1} = w_n c_n^2 / (4 (a_n + b_n)^2).
+        let s = a + b;
+        w *= c * c / (4.0 * s * s);
+        c = c * c / (2.0 * s);
+        weight *= 2.0;
+    }
+    let k = std::f64::consts::FRAC_PI_2 / a;
+    (k, k * sum)
 }
 
 /// $\max_i |A_0 - x_i|$.
@@ -315,6 +370,59 @@ mod tests {
         // DLMF / Abramowitz & Stegun table 17.1 values at m = 1/2.
         crate::assert_near!(ellip_k(0.5).unwrap(), 1.854_074_677_301_372, rel = 2e-15);
         crate::assert_near!(ellip_e(0.5).unwrap(), 1.350_643_881_047_675, rel = 2e-15);
+    }
+
+    #[test]
+    fn agm_integrals_match_carlson() {
+        // The AGM against the duplication algorithm, K = R_F(0, k'^2, 1) and
+        // D = R_D(0, k'^2, 1) / 3, from nearly degenerate to circular.
+        for k_c in [
+            1e-10,
+            1e-4,
+            3.459e-4,
+            0.021_774,
+            0.3,
+            0.5,
+            0.9,
+            1.0 - 1e-6,
+            1.0 - 1e-12,
+            1.0,
+        ] {
+            let (k, d) = complete_integrals_of_complement(k_c);
+            let y = k_c * k_c;
+            crate::assert_near!(k, carlson_rf(0.0, y, 1.0).unwrap(), rel = 4e-15);
+            crate::assert_near!(d, carlson_rd(0.0, y, 1.0).unwrap() / 3.0, rel = 4e-15);
+        }
+        // Circular limit K = pi/2, D = pi/4 (R_D(0, 1, 1) = 3 pi / 4).
+        let (k, d) = complete_integrals_of_complement(1.0);
+        crate::assert_near!(k, FRAC_PI_2, rel = 1e-16);
+        crate::assert_near!(d, PI / 4.0, rel = 1e-16);
+        // Legendre's relation with E = K - m D (DLMF 19.7.1), on the AGM alone.
+        for k_c in [0.01_f64, 0.3, 0.7] {
+            let kp = (1.0 - k_c * k_c).sqrt();
+            let ((k, d), (kc, dc)) = (
+                complete_integrals_of_complement(k_c),
+                complete_integrals_of_complement(kp),
+            );
+            let (e, ec) = (k - (1.0 - k_c * k_c) * d, kc - k_c * k_c * dc);
+            crate::assert_near!(e * kc + ec * k - k * kc, FRAC_PI_2, rel = 5e-15);
+        }
+    }
+
+    #[test]
+    fn agm_integrals_match_tabulated_values() {
+        // Abramowitz & Stegun Table 17.1 (K(m), E(m) at m = 0.1, 0.5, 0.9, 0.99, checked
+        // with mpmath 1.3.0 at 30 digits), from k' = sqrt(1 - m): E = K - m D.
+        for (m, k_ref, e_ref) in [
+            (0.1, 1.612_441_348_720_219_4, 1.530_757_636_897_763_2),
+            (0.5, 1.854_074_677_301_371_9, 1.350_643_881_047_675_5),
+            (0.9, 2.578_092_113_348_173_2, 1.104_774_732_704_073_3),
+            (0.99, 3.695_637_362_989_874_7, 1.015_993_545_025_224),
+        ] {
+            let (k, d) = complete_integrals_of_complement((1.0_f64 - m).sqrt());
+            crate::assert_near!(k, k_ref, rel = 4e-15);
+            crate::assert_near!(k - m * d, e_ref, rel = 4e-15);
+        }
     }
 
     #[test]
