@@ -1421,30 +1421,99 @@ impl Tracker<'_> {
 
 /// TE over one mesh cycle centred on the pitch position: the largest of the pairs'
 /// TE at each of 4 x (positions) angles (linear interpolation along the path).
+/// The cycle's angles grow, so each pair's bracketing index in `phis` only moves
+/// forward: one sweep per pair instead of a binary search per angle (the same index,
+/// hence the same result, `tests::cycle_te_sweep_matches_binary_search`).
 fn mesh_cycle_te(
     phis: &[f64],
     positions: &[TcaPosition],
     centre: f64,
     pitch: f64,
 ) -> Vec<(f64, f64)> {
-    let te_at = |phi: f64| -> Option<f64> {
-        let i = phis.partition_point(|&p| p <= phi);
-        if i == 0 || i >= phis.len() {
-            return (phi == phis[phis.len() - 1])
-                .then(|| positions[phis.len() - 1].transmission_error);
-        }
-        let (a, b) = (phis[i - 1], phis[i]);
-        let w = (phi - a) / (b - a);
-        Some(positions[i - 1].transmission_error * (1.0 - w) + positions[i].transmission_error * w)
-    };
-    let m = 4 * phis.len();
+    let n = phis.len();
+    let m = 4 * n;
+    // For pair k = -4..=4, the first index whose angle exceeds the shifted angle.
+    let mut above = [0usize; 9];
     (0..m)
         .filter_map(|j| {
             let phi = centre - pitch / 2.0 + pitch * j as f64 / (m - 1) as f64;
             (-4..=4)
-                .filter_map(|k| te_at(phi - f64::from(k) * pitch))
+                .zip(above.iter_mut())
+                .filter_map(|(k, i)| {
+                    let shifted = phi - f64::from(k) * pitch;
+                    while *i < n && phis[*i] <= shifted {
+                        *i += 1;
+                    }
+                    te_between(phis, positions, *i, shifted)
+                })
                 .reduce(f64::max)
                 .map(|te| (phi, te))
         })
         .collect()
+}
+
+/// The TE at `phi`, linear between positions `i - 1` and `i` (`i` the first index
+/// whose angle exceeds `phi`); `None` outside the path, except at its last angle.
+fn te_between(phis: &[f64], positions: &[TcaPosition], i: usize, phi: f64) -> Option<f64> {
+    let n = phis.len();
+    if i == 0 || i >= n {
+        return (phi == phis[n - 1]).then(|| positions[n - 1].transmission_error);
+    }
+    let (a, b) = (phis[i - 1], phis[i]);
+    let w = (phi - a) / (b - a);
+    Some(positions[i - 1].transmission_error * (1.0 - w) + positions[i].transmission_error * w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::samples;
+
+    /// The former TE of the mesh cycle: a binary search of `phis` for each pair at each
+    /// angle (the reference of the sweep).
+    fn cycle_te_by_search(
+        phis: &[f64],
+        positions: &[TcaPosition],
+        centre: f64,
+        pitch: f64,
+    ) -> Vec<(f64, f64)> {
+        let m = 4 * phis.len();
+        (0..m)
+            .filter_map(|j| {
+                let phi = centre - pitch / 2.0 + pitch * j as f64 / (m - 1) as f64;
+                (-4..=4)
+                    .filter_map(|k| {
+                        let shifted = phi - f64::from(k) * pitch;
+                        let i = phis.partition_point(|&p| p <= shifted);
+                        te_between(phis, positions, i, shifted)
+                    })
+                    .reduce(f64::max)
+                    .map(|te| (phi, te))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn cycle_te_sweep_matches_binary_search() {
+        let drive = samples::face_gear_drive();
+        let options = TcaOptions {
+            misalignment: Misalignment {
+                offset: 0.06,
+                shaft_angle: 0.05f64.to_radians(),
+                ..Default::default()
+            },
+            positions: 57,
+            ..Default::default()
+        };
+        let r = run_tca(&drive, &options).unwrap();
+        let phis: Vec<f64> = r.positions.iter().map(|p| p.state.solution.phi1).collect();
+        let pitch = 2.0 * PI / f64::from(drive.pinion.teeth);
+        let centre = 0.5 * (r.phi1_start + r.phi1_end);
+        for c in [centre, r.phi1_start, r.phi1_end, r.phi1_start + 0.3 * pitch] {
+            let sweep = mesh_cycle_te(&phis, &r.positions, c, pitch);
+            assert_eq!(sweep, cycle_te_by_search(&phis, &r.positions, c, pitch));
+            assert!(!sweep.is_empty());
+        }
+        assert!(!r.cycle_te.is_empty());
+    }
 }
