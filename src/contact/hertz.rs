@@ -45,9 +45,10 @@
 //! ([`crate::math::elliptic::complete_integrals_of_complement`], 7 square roots at
 //! $k = 0.02$). The equation is solved for $\ln k \in [\ln(1/(2B/A)),\, 0]$ (a sign
 //! change is guaranteed there) by Newton's method with the analytic slope, started
-//! from Hamrock & Brewe's fit and safeguarded by bisection, to rounding: $k$ to a
-//! relative accuracy of a few $10^{-16}$ for curvature ratios up to $10^9$ (face gears
-//! have $B/A \approx 450$), in 5 steps there. (Brent's method on Carlson's duplication,
+//! from Hamrock & Brewe's fit (refined for $B/A \ge 10$ by the small-$k$ limit,
+//! [`axis_ratio_guess`]) and safeguarded by bisection, to rounding: $k$ to a relative
+//! accuracy of a few $10^{-16}$ for curvature ratios up to $10^9$ (face gears have
+//! $B/A \approx 450$), in 3 evaluations there (5 from Hamrock & Brewe's fit alone). (Brent's method on Carlson's duplication,
 //! used before, stopped at $10^{-13}$ in $\ln k$, so its results differ from these by
 //! less than that; it took 65 % of `benches/tca_cycle.rs`, about 11 us a position.)
 //!
@@ -331,7 +332,7 @@ const STEP_SHAPE: &str = "Hertz contact ellipse shape b/a";
 /// rounding.
 fn axis_ratio(ratio: f64) -> Result<f64, HertzError> {
     let (mut lo, mut hi) = ((0.5 / ratio).ln(), 0.0);
-    let guess = -(1.0339f64.ln()) - 0.636 * ratio.ln();
+    let guess = axis_ratio_guess(ratio).ln();
     let mut t = if guess > lo && guess < hi {
         guess
     } else {
@@ -383,9 +384,31 @@ fn axis_ratio(ratio: f64) -> Result<f64, HertzError> {
     })
 }
 
-/// A Newton step in $\ln(b/a)$ below this ends the shape solve: the next step would
-/// be about its square, far below rounding.
-const SHAPE_STEP_TOL: f64 = 1e-12;
+/// A Newton step in $\ln(b/a)$ below this ends the shape solve: the error left after
+/// a step $s$ is about $|f''/(2f')|\,s^2$, and that factor is about 0.9 (the iterates
+/// at $B/A = 444$ to 600), so $10^{-16}$, rounding.
+const SHAPE_STEP_TOL: f64 = 1e-8;
+
+/// Curvature ratios from which [`axis_ratio_guess`] refines Hamrock & Brewe's fit
+/// (below, the small-$k$ limit is the poorer start).
+const SMALL_K_RATIO: f64 = 10.0;
+
+/// Newton's start for $k = b/a$: Hamrock & Brewe's fit $k \approx (B/A)^{-0.636}/1.0339$,
+/// and for $B/A \ge$ [`SMALL_K_RATIO`] two fixed-point steps of the shape equation's
+/// small-$k$ limit. With $L = \ln(4/k)$, $K = L + O(k^2 L)$ and $E = 1 + O(k^2 L)$
+/// (DLMF 19.12.1-2), so $B/A = (E/k^2 - K)/(K - E) \approx (1/k^2 - L)/(L - 1)$, i.e.
+/// $k = (B/A\,(L - 1) + L)^{-1/2}$: within $6\cdot10^{-3}$ in $\ln k$ for
+/// $B/A = 10^2$ to $10^9$ (Hamrock & Brewe's fit alone: 0.13 at 444).
+fn axis_ratio_guess(ratio: f64) -> f64 {
+    let mut k = (-0.636 * ratio.ln()).exp() / 1.0339;
+    if ratio >= SMALL_K_RATIO {
+        for _ in 0..2 {
+            let l = (4.0 / k).ln();
+            k = 1.0 / (ratio * (l - 1.0) + l).sqrt();
+        }
+    }
+    k
+}
 
 /// $B/A$ of a contact ellipse with axis ratio $k = b/a$ and its slope
 /// $d(B/A)/d\ln k$. With $K = R_F(0,k^2,1)$ and $D = R_D(0,k^2,1)/3 = (K-E)/e^2$
@@ -462,6 +485,11 @@ mod tests {
             // The residual in Carlson's form: B/A is found to rounding (its slope in
             // ln k is about -2 B/A, so 1e-14 relative in B/A is 5e-15 in k).
             crate::assert_near!(carlson_shape(k), ratio, rel = 1e-13);
+        }
+        // The refined start lies within 6e-3 of the root in ln k on face gears' ratios.
+        for ratio in [100.0, 444.0, 1e4, 1e9] {
+            let err = (axis_ratio_guess(ratio) / axis_ratio(ratio).unwrap()).ln();
+            assert!(err.abs() < 6e-3, "ratio {ratio}: ln error {err}");
         }
         // mpmath 1.3.0 (30 digits, bisection on the Legendre form): B/A = 500 and 1e6.
         crate::assert_near!(
