@@ -22,7 +22,7 @@ use super::placement::MeshPlacement;
 use crate::geometry::ParametricSurface;
 use crate::geometry::SurfaceDerivatives;
 use crate::geometry::curvature::normal_derivatives;
-use nalgebra::{Point3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3, Point3, SMatrix, SVector, Vector3};
 
 /// Unknowns of the contact equations, $(u_1, \theta_1, u_s, \theta_s, \phi_2)$.
 pub type ContactParams = SVector<f64, 5>;
@@ -85,10 +85,13 @@ struct Evaluation {
     j: SMatrix<f64, 5, 5>,
 }
 
+/// `a1` is $A_1(\phi_1)$, the same at every Newton iterate of one pinion angle (so
+/// computed once per solve).
 fn evaluate(
     pl: &MeshPlacement,
     s: &ContactSurfaces,
     phi1: f64,
+    a1: &Matrix3<f64>,
     x: &ContactParams,
 ) -> Result<Evaluation, TcaError> {
     let (u1, t1, us, ts, phi2) = (x[0], x[1], x[2], x[3], x[4]);
@@ -101,7 +104,6 @@ fn evaluate(
         },
         other => other.into(),
     })?;
-    let a1 = pl.pinion_rotation(phi1);
     let (a2, a2p) = pl.face_gear_rotation(phi2);
     let p1 = a1 * d1.point.coords + pl.pinion_centre.coords;
     let p2 = a2 * d2.point.coords + pl.face_gear_centre.coords;
@@ -151,7 +153,7 @@ pub fn contact_equations(
     phi1: f64,
     x: &ContactParams,
 ) -> Result<(SVector<f64, 5>, SMatrix<f64, 5, 5>), TcaError> {
-    let e = evaluate(pl, s, phi1, x)?;
+    let e = evaluate(pl, s, phi1, &pl.pinion_rotation(phi1), x)?;
     Ok((e.e.f, e.j))
 }
 
@@ -162,12 +164,13 @@ pub fn solve_contact(
     phi1: f64,
     x0: &ContactParams,
 ) -> Result<ContactSolution, TcaError> {
+    let a1 = pl.pinion_rotation(phi1);
     damped_newton(
         phi1,
         x0,
         CONTACT_RESIDUAL_TOL,
         CONTACT_MAX_ITERATIONS,
-        |x| evaluate(pl, s, phi1, x),
+        |x| evaluate(pl, s, phi1, &a1, x),
         |e| &e.e,
         |_, e| Ok(e.j.lu().solve(&e.e.f)),
     )
