@@ -5,7 +5,7 @@
 //! ch. 4).
 //!
 //! **Sectors.** A member mesh of N teeth is N sectors (each tooth with its piece of
-//! rim, [`crate::mesh::section`]) joined on the rim columns at the space middles. Each
+//! rim, as the gear mesher builds it) joined on the rim columns at the space middles. Each
 //! is the reference sector turned about the member axis ($+z$ through the origin) by
 //! $\alpha_s$; [`Decomposition::new`] checks it node by node (coordinates to
 //! $10^{-9}$ of the model size, the same elements with the same corner order, the same

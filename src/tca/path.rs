@@ -1467,7 +1467,6 @@ fn te_between(phis: &[f64], positions: &[TcaPosition], i: usize, phi: f64) -> Op
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::samples;
 
     /// The former TE of the mesh cycle: a binary search of `phis` for each pair at each
     /// angle (the reference of the sweep).
@@ -1495,7 +1494,9 @@ mod tests {
 
     #[test]
     fn cycle_te_sweep_matches_binary_search() {
-        let drive = samples::face_gear_drive();
+        // The default pair, built here (`samples` sits above `tca` in the layout).
+        let pair = crate::gear_data::GearPair::default_pair().expect("default pair");
+        let drive = FaceGearDrive::try_new(&pair).expect("default drive");
         let options = TcaOptions {
             misalignment: Misalignment {
                 offset: 0.06,
