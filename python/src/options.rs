@@ -527,9 +527,11 @@ pub fn hunting(teeth: &str, rpm: f64) -> PyResult<HuntingTooth> {
         ))),
     };
     let (z1, z2) = (z(a)?, z(b)?);
-    HuntingTooth::new(z1, z2, rpm).map_err(|e| match e {
-        ExcitationError::Failed { reason, .. } => {
-            OptionError::new_err(format!("teeth/rpm: {reason}"))
-        }
+    HuntingTooth::new(z1, z2, rpm).map_err(|e| {
+        let keyword = match &e {
+            ExcitationError::Invalid(v) if v.field == "rpm" => "rpm",
+            _ => "teeth",
+        };
+        OptionError::new_err(format!("{keyword}: {e}"))
     })
 }
