@@ -13,7 +13,8 @@ def test_python_runs_while_a_stage_computes():
     box = {}
 
     def stage():
-        box["r"] = pair.wear(cycles=[1e6], contact="hertz", grid=21)
+        # The loaded wear life (about 1.7 s); the Hertz one now takes under 0.2 s.
+        box["r"] = pair.wear(cycles=[1e6])
         done.set()
 
     t = threading.Thread(target=stage)
@@ -25,7 +26,7 @@ def test_python_runs_while_a_stage_computes():
         time.sleep(0.001)
     t.join()
     elapsed = time.perf_counter() - start
-    # The stage takes some 0.5 s or more; a held GIL would let the loop tick a few
+    # The stage takes over a second; a held GIL would let the loop tick a few
     # times only (at the interpreter's switch interval, it would not sleep-wake).
     assert elapsed > 0.2
     assert ticks > 0.25 * elapsed / 0.001 * 0.2, (ticks, elapsed)
