@@ -166,7 +166,7 @@ fn member_stress(
         Member::FaceGear
     };
     model.member_model(member)?;
-    let stresses = member_stress_with_factor(model, member, mesh, curve, pinion);
+    let stresses = member_stress_with_factor(model, member, mesh, curve);
     if model.retention() == FactorRetention::Release {
         model.release_model(member);
     }
@@ -179,8 +179,8 @@ fn member_stress_with_factor(
     member: Member,
     mesh: &MemberMesh,
     curve: &StiffnessCurve,
-    pinion: bool,
 ) -> Result<MemberStress, AnalysisError> {
+    let pinion = member == Member::Pinion;
     let fe = model.held_model(member).ok_or(AnalysisError::Empty {
         stage: "stress",
         what: "factored member model",
