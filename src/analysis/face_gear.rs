@@ -87,9 +87,7 @@ impl FaceGearAnalysis {
     /// # Ok::<(), facegear::analysis::AnalysisError>(())
     /// ```
     pub fn tca(&self, options: &TcaOptions) -> Result<TcaResult, AnalysisError> {
-        options.validate(&self.drive)?;
-        super::budget::check_tca_memory(options.positions)?;
-        Ok(super::modified_tca(&self.drive, options)?)
+        super::tca_report::checked_tca(&self.drive, options)
     }
 
     /// The loaded contact over a mesh cycle on FE bodies, new and (with

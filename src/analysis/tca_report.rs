@@ -44,14 +44,24 @@ pub struct TcaReport {
     pub result: TcaResult,
 }
 
+/// The TCA of `drive` (its pinion modifications applied) after the options' ranges and
+/// the memory budget are checked: the one entry of [`TcaReport::compute`] and
+/// [`super::FaceGearAnalysis::tca`].
+pub(crate) fn checked_tca(
+    drive: &FaceGearDrive,
+    options: &TcaOptions,
+) -> Result<TcaResult, AnalysisError> {
+    options.validate(drive)?;
+    super::budget::check_tca_memory(options.positions)?;
+    Ok(super::modified_tca(drive, options)?)
+}
+
 impl TcaReport {
     /// Runs the TCA.
     pub fn compute(drive: &FaceGearDrive, options: &TcaOptions) -> Result<Self, AnalysisError> {
-        options.validate(drive)?;
-        super::budget::check_tca_memory(options.positions)?;
         Ok(Self {
             drive: drive.clone(),
-            result: super::modified_tca(drive, options)?,
+            result: checked_tca(drive, options)?,
         })
     }
 
