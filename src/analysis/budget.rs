@@ -128,44 +128,35 @@ pub fn check_memory(what: String, estimate: f64) -> Result<(), SettingError> {
     Ok(())
 }
 
-/// Refuses `count` items of `bytes_each` above the budget; `what` names the fields and
-/// their values (in backticks).
-pub fn check_items_memory(what: String, count: f64, bytes_each: f64) -> Result<(), SettingError> {
-    check_memory(what, count * bytes_each)
-}
-
 /// The geometry stage's grid points (module doc) against the budget.
 pub fn check_geometry_memory(
     d: &crate::geometry::sampling::GridDensity,
 ) -> Result<(), SettingError> {
     let points = d.across as f64 * (d.flank + d.fillet + d.land) as f64;
-    check_items_memory(
+    check_memory(
         format!(
             "geometry `density.across` {} `density.flank` {} `density.fillet` {} \
              `density.land` {} ({points:.3e} grid points)",
             d.across, d.flank, d.fillet, d.land
         ),
-        points,
-        GEOMETRY_BYTES_PER_POINT,
+        points * GEOMETRY_BYTES_PER_POINT,
     )
 }
 
 /// A TCA of `positions` positions against the budget (field `positions`).
 pub fn check_tca_memory(positions: usize) -> Result<(), SettingError> {
-    check_items_memory(
+    check_memory(
         format!("tca `positions` {positions}"),
-        positions as f64,
-        TCA_BYTES_PER_POSITION,
+        positions as f64 * TCA_BYTES_PER_POSITION,
     )
 }
 
 /// The cylindrical stiffness' `samples` of each of `states` wear states against the
 /// budget.
 pub fn check_spur_stiffness_memory(samples: usize, states: usize) -> Result<(), SettingError> {
-    check_items_memory(
+    check_memory(
         format!("cylindrical stiffness `samples` {samples} x {states} wear states"),
-        samples as f64 * states.max(1) as f64,
-        SPUR_STIFFNESS_BYTES_PER_SAMPLE,
+        samples as f64 * states.max(1) as f64 * SPUR_STIFFNESS_BYTES_PER_SAMPLE,
     )
 }
 
