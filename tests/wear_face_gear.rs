@@ -171,10 +171,14 @@ fn seed_ellipse_sample_matches_a_hand_calculation() {
     assert!(p > 100.0 && p < 3000.0 && s.depth_per_pass > 1e-13 && s.depth_per_pass < 1e-8);
 }
 
+/// 2e6 cycles of the linear law: at 5e6 the worn flanks' relative
+/// curvature at the start of the path reaches zero (-7.5e-4 1/mm; the wear's steep edge
+/// there, which the shape-preserving interpolant keeps instead of spreading it in
+/// ripples), and the point-contact TCA rightly stops there.
 #[test]
 fn rebuilt_flanks_are_displaced_by_the_wear_depth_and_change_the_te() {
     let d = drive();
-    let r = run_wear(&d, &linear(5e6), &mut |_, _| {}).unwrap();
+    let r = run_wear(&d, &linear(2e6), &mut |_, _| {}).unwrap();
     let map = &r.snapshots[0].map;
     let side = map.side;
     let pinion = d.pinion_involute_surface(side);
@@ -326,4 +330,44 @@ fn wear_options_out_of_range_are_refused_with_their_values() {
         e.to_string()
             .ends_with("must be zero or positive, got -0.0000000000000001")
     );
+}
+
+/// The worn surface between the grid nodes (the one the mesh, the TCA and the LTCA are
+/// built on) neither rises above the largest nodal depth nor falls below zero, on the
+/// default wear life (Hertz wear, 15e7 cycles, 41 x 41 nodes): the natural cubic spline
+/// it replaced peaked at 23.07 um against the nodal 21.95 um on the pinion (+22 % on the
+/// face gear) and dipped to -3.87 um. Sampled 5 x 5 times finer than the grid.
+#[test]
+fn the_worn_surface_stays_between_zero_and_the_largest_nodal_depth() {
+    let d = drive();
+    let o = WearOptions {
+        cycles: vec![15e7],
+        ..Default::default()
+    };
+    let r = run_wear(&d, &o, &mut |_, _| {}).unwrap();
+    let map = &r.snapshots[0].map;
+    for (name, grid) in [("pinion", &map.pinion), ("face gear", &map.face_gear)] {
+        let nodal = grid.max_depth();
+        assert!(nodal > 1e-4, "{name}: no wear ({nodal} mm)");
+        let (n, m) = (5 * (grid.u.len() - 1), 5 * (grid.t.len() - 1));
+        let (u0, u1) = (grid.u[0], grid.u[grid.u.len() - 1]);
+        let (t0, t1) = (grid.t[0], grid.t[grid.t.len() - 1]);
+        let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+        for k in 0..=n {
+            for l in 0..=m {
+                let u = u0 + (u1 - u0) * k as f64 / n as f64;
+                let t = t0 + (t1 - t0) * l as f64 / m as f64;
+                let v = grid.eval(u, t).v;
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+        }
+        eprintln!("{name}: nodal max {nodal:e} mm, surface {lo:e} .. {hi:e} mm");
+        assert!(
+            hi <= nodal * (1.0 + 1e-3),
+            "{name}: surface peak {hi} mm above {nodal} mm"
+        );
+        assert!(lo >= -1e-3 * nodal, "{name}: surface dips to {lo} mm");
+        assert_near!(hi, nodal, 1e-12 * nodal);
+    }
 }

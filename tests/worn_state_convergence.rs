@@ -13,29 +13,32 @@
 //!
 //! | quantity | stage threshold 1 -> 0.5 um | FE density 12x21x3 -> 16x28x4 | LTCA grid 45x61 -> 45x81 | wear grid 81 -> 161 |
 //! |---|---|---|---|---|
-//! | k_m mean | 0.05 % | 1.6 % | 0.02 % | **2.9 %** |
-//! | k_m amplitude | 0.01 % | 0.2 % | **3.8 %** | **4.9 %** |
-//! | interior peak | 0.2 % | **6.5 %** | **12 %** | **8 %** |
-//! | pinion max wear | 0.5 % | **8.7 %** | **15 %** | **13 %** |
-//! | face-gear max wear | 0.4 % | **11 %** | 0.7 % | **14 %** |
-//! | pinion wear at pitch | 0.01 % | 0.2 % | **8 %** | **10 %** |
+//! | k_m mean | 0.05 % | 1.6 % | 0.03 % | **2.8 %** |
+//! | k_m amplitude | 0.00 % | 0.04 % | **4.7 %** | **4.8 %** |
+//! | interior peak | 0.01 % | 0.2 % | 0.4 % | **6.9 %** |
+//! | pinion max wear | 0.1 % | **7.2 %** | **4.4 %** | **3.4 %** |
+//! | face-gear max wear | 0.5 % | **12 %** | 0.6 % | **13 %** |
+//! | pinion wear at pitch | 0.01 % | 0.3 % | **6.7 %** | **5.2 %** |
 //!
-//! The worn state converges with the stage threshold, and k_m with the FE density and
-//! the LTCA grid, but not the wear and the pressure (bold: over 2 %). The reason is the
-//! flanks' edges: unrelieved flanks carry load at the pinion's tip and form limit and
-//! the face gear's top land (`tests/ltca_edges.rs`), where the pressure is singular
-//! and so is Archard's wear rate, k p |v|. The deepest wear (22 um on the pinion at 15e7
-//! cycles, against 0.74 um at its pitch circle) sits in the edge cells and deepens or
-//! shifts as the grids resolve them, and the worn band's boundary then carries interior
-//! peaks that grow with the LTCA grid (1240, 2701, 3032 MPa). A converged worn state
-//! needs flanks that do not bear on their edges: tip relief and crowning. Nor is the
-//! worn k_m(t) smooth: its largest jump between neighbouring positions is 17 to 24 %
-//! of the mean in every case, between positions 6 and 7 in 8 of the 11 cases (there,
-//! in the base case, the entering pair moves from the face gear's top land onto the
-//! pinion's form limit, its edge force from 421 to 980 N, `ltca_pairs.csv` of `facegear
-//! ltca --worn-cycles 15e7`), elsewhere (8-9, 11-12, 13-14) on the finer LTCA and wear
-//! grids: the jumps come with the edge contact, and where they fall depends on how the
-//! grids resolve the worn edges.
+//! The worn state converges with the stage threshold, and k_m and the interior peak
+//! pressure with the FE density and the LTCA grid, but not the wear (bold: over 2 %).
+//! The reason is the flanks' edges: unrelieved flanks carry load at the pinion's tip
+//! and form limit and the face gear's top land (`tests/ltca_edges.rs`), where the
+//! pressure is singular and so is Archard's wear rate, k p |v|. The deepest wear (20 um
+//! on the pinion at 15e7 cycles, against 0.85 um at its pitch circle) sits in the edge
+//! cells and deepens or shifts as the grids resolve them; the edge peak itself grows
+//! with the LTCA grid (3915, 5842, 6518 MPa) while the interior peak settles (1150,
+//! 1506, 1512 MPa). The wear depth between the grid nodes is shape-preserving
+//! (`wear::pchip`); with the natural cubic spline it replaced, whose ripples beside the
+//! steep worn edges reached the interior, the interior peak grew with the LTCA grid too
+//! (1240, 2701, 3032 MPa). A converged worn state needs flanks that do not bear on
+//! their edges: tip relief and crowning. Nor is the worn k_m(t) smooth: its largest
+//! jump between neighbouring positions is 17 to 23 % of the mean in every case, between
+//! positions 6 and 7 in 8 of the 11 cases (there, in the base case, the entering pair
+//! moves from the face gear's top land onto the pinion's form limit, `ltca_pairs.csv`
+//! of `facegear ltca --worn-cycles 15e7`), elsewhere (8-9, 11-12) on the finer LTCA and
+//! wear grids: the jumps come with the edge contact, and where they fall depends on how
+//! the grids resolve the worn edges.
 //!
 //! The normal test asserts both columns of the table: the converged entries under 2 %,
 //! the bold ones over 2 % (so this account must change when the model does).
@@ -180,8 +183,8 @@ const QUANTITIES: [&str; 6] = [
 /// table of the module doc), in the order of [`QUANTITIES`].
 const CONVERGED: [(&str, [bool; 6]); 4] = [
     ("stage_threshold", [true, true, true, true, true, true]),
-    ("fe_density", [true, true, false, false, false, true]),
-    ("ltca_grid", [true, false, false, false, true, false]),
+    ("fe_density", [true, true, true, false, false, true]),
+    ("ltca_grid", [true, false, true, false, true, false]),
     ("wear_grid", [false, false, false, false, false, false]),
 ];
 
@@ -243,7 +246,7 @@ fn the_worn_state_converges_where_the_study_says() {
             assert_eq!(change < 0.02, ok, "{name}: {key} changes by {change}");
         }
     }
-    // The worn k_m's largest jump between neighbouring positions: 17 to 24 % of the
+    // The worn k_m's largest jump between neighbouring positions: 17 to 23 % of the
     // mean in every case (the edge contact; see the module doc).
     for (name, _) in CONVERGED {
         for r in study[name].as_array().unwrap() {

@@ -1,5 +1,6 @@
 //! Wear depth over a rectangular grid of each flank's surface parameters, interpolated
-//! by a tensor-product natural cubic spline ([`super::spline::GridSpline`]).
+//! by a shape-preserving bicubic Hermite surface ([`super::pchip::PchipGrid`]): it never
+//! rises above the largest nodal depth nor falls below zero.
 //!
 //! Pinion: $u = z_1$ over the pinion's face width, $t = \theta_1$ from the form circle
 //! to the tip. Face gear: $u = u_s$ (shaper axial coordinate) and $t = \theta_s$ (shaper
@@ -9,7 +10,7 @@
 //! linearly (see [`FlankWearGrid::eval`]). Only the flank side in contact wears; all
 //! teeth wear alike (no pitch errors in the face-gear chain).
 
-use super::spline::{GridSpline, GridValue};
+use super::pchip::{GridValue, PchipGrid};
 use crate::geometry::FaceGearDrive;
 use crate::geometry::curve::Side;
 use crate::geometry::deviation::{Depth, FlankDeviation, Member};
@@ -23,7 +24,7 @@ pub struct FlankWearGrid {
     pub t: Vec<f64>,
     /// `depth[j][i]` at `(u[i], t[j])`.
     pub depth: Vec<Vec<f64>>,
-    spline: GridSpline,
+    surface: PchipGrid,
 }
 
 impl FlankWearGrid {
@@ -35,12 +36,12 @@ impl FlankWearGrid {
             linspace(u.0, u.1, nu).collect(),
             linspace(t.0, t.1, nt).collect(),
         );
-        let spline = GridSpline::new(uu[0], uu[1] - uu[0], tt[0], tt[1] - tt[0], &depth);
+        let surface = PchipGrid::new(uu[0], uu[1] - uu[0], tt[0], tt[1] - tt[0], &depth);
         Self {
             u: uu,
             t: tt,
             depth,
-            spline,
+            surface,
         }
     }
 
@@ -51,7 +52,7 @@ impl FlankWearGrid {
                 *d += factor * x;
             }
         }
-        self.spline = GridSpline::new(
+        self.surface = PchipGrid::new(
             self.u[0],
             self.u[1] - self.u[0],
             self.t[0],
@@ -61,17 +62,23 @@ impl FlankWearGrid {
     }
 
     /// Interpolated depth with derivatives. Outside the grid the depth is continued
-    /// linearly along the normal to the grid's edge: the natural spline has zero second
-    /// derivative across its ends, so the continuation is $C^2$ across the edge and the
-    /// worn surface stays smooth where the contact solver probes past the last node.
+    /// linearly along the normal to the grid's edge, so the worn surface stays $C^1$
+    /// where the contact solver probes past the last node (its second derivative along
+    /// that normal is zero outside, as it jumps across the interior grid lines).
     pub fn eval(&self, u: f64, t: f64) -> GridValue {
         let clamp = |x: f64, g: &[f64]| x.clamp(g[0], g[g.len() - 1]);
         let (uc, tc) = (clamp(u, &self.u), clamp(t, &self.t));
-        let mut v = self.spline.eval(uc, tc);
+        let mut v = self.surface.eval(uc, tc);
         let (du, dt) = (u - uc, t - tc);
         v.v += v.v_u * du + v.v_t * dt;
         v.v_u += v.v_ut * dt;
         v.v_t += v.v_ut * du;
+        if du != 0.0 {
+            v.v_uu = 0.0;
+        }
+        if dt != 0.0 {
+            v.v_tt = 0.0;
+        }
         v
     }
 

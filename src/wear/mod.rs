@@ -1,7 +1,7 @@
 //! Archard wear of the pinion and face-gear flanks over load cycles, with the worn flanks
 //! rebuilt and fed back into the TCA.
 //!
-//! - [`spline`]: $C^2$ interpolation of nodal wear depths;
+//! - [`pchip`]: shape-preserving $C^1$ interpolation of nodal wear depths;
 //! - [`map`]: wear depth over a grid on each flank, a [`crate::geometry::deviation::FlankDeviation`];
 //! - [`archard`]: wear per mesh pass from the loaded contact ellipses of a TCA, and the
 //!   seed's discretized ellipses;
@@ -16,7 +16,7 @@
 pub mod archard;
 pub mod error;
 pub mod map;
-pub mod spline;
+pub mod pchip;
 pub mod staged;
 
 pub use error::WearError;
