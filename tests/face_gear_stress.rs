@@ -145,10 +145,11 @@ fn bad_options_are_refused_by_name() {
     }
 }
 
-/// One member's factor at a time (the stage's default) against both factors kept from
-/// the curve to the stresses: the same model solved twice, so the root stresses, their
-/// nodes and the peak positions agree to 1e-9 of the largest, new and worn (after 15e7
-/// cycles) at 6x16x2, new at 8x14x2.
+/// One member at a time (the stage's default: each member solved for its stresses on
+/// its sector factor and interface matrix, built again) against both whole factors kept
+/// from the curve to the stresses (the monolithic solve): the same model by two solves,
+/// so the root stresses, their nodes and the peak positions agree to 1e-9 of the
+/// largest, new and worn (after 15e7 cycles) at 6x16x2, new at 8x14x2.
 #[test]
 fn one_factor_at_a_time_gives_the_kept_factors_stresses() {
     use facegear::stiffness::FactorRetention;

@@ -75,6 +75,20 @@ fn sample_nodes(mesh: &MemberMesh) -> Vec<(usize, Vector3<f64>)> {
     out
 }
 
+/// The member's sectors (each tooth a copy of the reference sector).
+fn sector_condenser(mesh: &MemberMesh, teeth: u32) -> SectorCondenser {
+    let layout = SectorLayout::from_teeth(&mesh.element_tooth, TAU / f64::from(teeth));
+    SectorCondenser::new(
+        &mesh.nodes,
+        &mesh.elements,
+        &mesh.hub_nodes,
+        &layout,
+        &material(),
+        ElementKind::C3D8ICalculix,
+    )
+    .expect("sectors")
+}
+
 /// The sector condensation's compliance against the monolithic factor's at the
 /// sampled nodes, columns added in two steps (rows then grow by reciprocity).
 fn assert_compliance_agrees(mesh: &MemberMesh, teeth: u32) {
@@ -83,17 +97,8 @@ fn assert_compliance_agrees(mesh: &MemberMesh, teeth: u32) {
     let t = Instant::now();
     let model = MemberModel::from_mesh(mesh, &m, kind).expect("member model");
     let t_mono = t.elapsed().as_secs_f64();
-    let layout = SectorLayout::from_teeth(&mesh.element_tooth, TAU / f64::from(teeth));
     let t = Instant::now();
-    let mut sectors = SectorCondenser::new(
-        &mesh.nodes,
-        &mesh.elements,
-        &mesh.hub_nodes,
-        &layout,
-        &m,
-        kind,
-    )
-    .expect("sectors");
+    let mut sectors = sector_condenser(mesh, teeth);
     let t_sect = t.elapsed().as_secs_f64();
     assert_eq!(sectors.member_equations(), model.equations());
     let wanted = sample_nodes(mesh);
@@ -297,5 +302,70 @@ fn different_teeth_are_solved_monolithically() {
     let (default, mono) = (curve(None), curve(Some(ComplianceMethod::Condensation)));
     for (a, b) in default.iter().zip(&mono) {
         assert!((a - b).abs() <= 1e-9 * a, "{a} vs {b}");
+    }
+}
+
+/// The member's displacements under nodal loads by the sectors
+/// (`SectorCondenser::solve_loads`: forward substitution per sector, the interface
+/// solve, back substitution per sector) against the monolithic factor's solve of the
+/// same loads: loads on flank nodes of every tooth, on interface nodes and on inner
+/// nodes, three load cases, 3 and 5 teeth at 8x14x2; every node's displacement to 1e-9
+/// of the largest.
+#[test]
+fn member_solve_by_sectors_equals_the_monolithic_solve() {
+    use facegear::fe::NodalLoad;
+    use facegear::math::SplitMix64;
+    let d = drive();
+    let m = material();
+    let kind = ElementKind::C3D8ICalculix;
+    for teeth in [3, 5] {
+        let o = mesh_options(teeth, density(8, 14, 2));
+        let (pinion, face) = members(&d, &o);
+        for (mesh, member_teeth) in [(&pinion, d.pinion.teeth), (&face, d.pair.face_gear.teeth)] {
+            let model = MemberModel::from_mesh(mesh, &m, kind).expect("member model");
+            let sectors = sector_condenser(mesh, member_teeth);
+            let mut rng = SplitMix64::new(17 + teeth as u64);
+            let nodes = sample_nodes(mesh);
+            let cases: Vec<Vec<NodalLoad>> = (0..3)
+                .map(|_| {
+                    let mut loads = Vec::new();
+                    for &(node, dir) in &nodes {
+                        if rng.next_f64() < 0.3 {
+                            let force = dir * (100.0 * rng.next_f64());
+                            loads.push(NodalLoad { node, force });
+                        }
+                    }
+                    // Inner nodes anywhere (clamped hub nodes take their load into the
+                    // support and move by zero in both solves).
+                    for _ in 0..20 {
+                        let node = rng.below(mesh.nodes.len());
+                        let f = Vector3::new(rng.next_f64(), rng.next_f64(), rng.next_f64());
+                        loads.push(NodalLoad {
+                            node,
+                            force: 50.0 * (f - Vector3::repeat(0.5)),
+                        });
+                    }
+                    loads
+                })
+                .collect();
+            let mono = model.solve_cases(&cases).expect("monolithic solve");
+            let by_sectors = sectors.solve_loads(&cases).expect("sector solve");
+            for (a, b) in mono.iter().zip(&by_sectors) {
+                let scale = a.iter().map(|u| u.norm()).fold(0.0, f64::max);
+                let diff = a
+                    .iter()
+                    .zip(b)
+                    .map(|(x, y)| (x - y).norm())
+                    .fold(0.0, f64::max);
+                eprintln!(
+                    "{:?}, {teeth} teeth: largest displacement {scale:.3e} mm, difference {diff:.3e}",
+                    mesh.member
+                );
+                assert!(
+                    scale > 0.0 && diff <= 1e-9 * scale,
+                    "difference {diff} of {scale}"
+                );
+            }
+        }
     }
 }

@@ -4,7 +4,10 @@
 //! `worn_cycles` of the wear life), and at every position each member re-solved under
 //! its contact forces and its stresses recovered ([`crate::stiffness::tooth_stress`]);
 //! one member's factor is in memory at a time (the curve releases each member's after
-//! its condensation; each is factored again for its stresses and released).
+//! its condensation). For its stresses a member whose teeth are copies of one sector is
+//! solved on its sector factor and interface matrix, built again (one tooth's factor:
+//! [`crate::fe::sectors::SectorCondenser::solve_loads`]); any other member is factored
+//! whole; each is released after.
 //!
 //! Per position and member: the **root stress** of every meshed tooth, the largest
 //! nodal maximum principal stress $\sigma_1$ on the tension-side fillet (below the
@@ -36,6 +39,7 @@ use std::path::Path;
 
 use super::stiffness::{new_and_worn, with_curve};
 use super::{AnalysisError, StiffnessSettings, peak_memory_mb};
+use crate::fe::NodalLoad;
 use crate::fe::stress::{NodalStresses, principal, von_mises};
 use crate::geometry::FaceGearDrive;
 use crate::geometry::deviation::FlankDeviation;
@@ -44,7 +48,10 @@ use crate::io::csv_table::{CsvCell, CsvTable};
 use crate::io::plot::{Series, plot_lines_png};
 use crate::io::summary::Summary;
 use crate::io::vtu::render_hex_fields;
-use crate::loaded_contact::{FaceForce, RootStress, body_stresses, nodal_loads, root_stresses};
+use crate::loaded_contact::{
+    FaceForce, LoadedContactError, RootStress, body_stresses, field_stresses, nodal_loads,
+    root_stresses,
+};
 use crate::mesh::MemberMesh;
 use crate::stiffness::{ContactModel, FactorRetention, LoadedPosition, Member, StiffnessCurve};
 use crate::tca::TcaResult;
@@ -165,7 +172,14 @@ fn member_stress(
     } else {
         Member::FaceGear
     };
-    model.member_model(member)?;
+    // Released: the member is solved on its sectors (one tooth's factor and the
+    // interface matrix) when its teeth are copies of one sector; kept, or when they are
+    // not, on its whole factor.
+    let by_sectors =
+        model.retention() == FactorRetention::Release && model.prepare_sectors(member)?;
+    if !by_sectors {
+        model.member_model(member)?;
+    }
     let stresses = member_stress_with_factor(model, member, mesh, curve);
     if model.retention() == FactorRetention::Release {
         model.release_model(member);
@@ -181,10 +195,28 @@ fn member_stress_with_factor(
     curve: &StiffnessCurve,
 ) -> Result<MemberStress, AnalysisError> {
     let pinion = member == Member::Pinion;
-    let fe = model.held_model(member).ok_or(AnalysisError::Empty {
-        stage: "stress",
-        what: "factored member model",
-    })?;
+    let (material, kind) = model.material_and_element();
+    let solve = |chunk: &[Vec<NodalLoad>]| -> Result<Vec<NodalStresses>, AnalysisError> {
+        if let Some(sectors) = model
+            .held_sectors(member)
+            .filter(|_| model.held_model(member).is_none())
+        {
+            let fields = sectors
+                .solve_loads(chunk)
+                .map_err(LoadedContactError::from)?;
+            return Ok(field_stresses(
+                (&mesh.nodes, &mesh.elements),
+                material,
+                kind,
+                &fields,
+            )?);
+        }
+        let fe = model.held_model(member).ok_or(AnalysisError::Empty {
+            stage: "stress",
+            what: "factored member model",
+        })?;
+        Ok(body_stresses(fe, chunk)?)
+    };
     let flanks = if pinion {
         &model.geometry.pinion_flanks
     } else {
@@ -207,7 +239,7 @@ fn member_stress_with_factor(
     // A few positions per substitution keep the nodal fields of all positions out of
     // memory at once.
     for (chunk_index, chunk) in cases.chunks(4).enumerate() {
-        for (j, field) in body_stresses(fe, chunk)?.into_iter().enumerate() {
+        for (j, field) in solve(chunk)?.into_iter().enumerate() {
             let k = 4 * chunk_index + j;
             let r = root_stresses(mesh, &field, side)?;
             let top = r.iter().map(|x| x.sigma1).fold(f64::NEG_INFINITY, f64::max);
@@ -333,11 +365,13 @@ impl FaceGearStress {
     }
 
     /// [`Self::compute`] with the members' factors handled as `retention` says:
-    /// [`FactorRetention::Release`] (the stage's own, one member's factor in memory at a
-    /// time: the curve releases each after its condensation, then each member is
-    /// factored again for its stresses and released), or [`FactorRetention::Keep`]
-    /// (both factors held from the curve to the stresses: two factorizations fewer,
-    /// both factors' memory; the reference of `tests/face_gear_stress.rs`).
+    /// [`FactorRetention::Release`] (the stage's own: one member's sectors or factor in
+    /// memory at a time; the curve releases each after its condensation, then each
+    /// member is solved for its stresses on its sectors built again, or factored whole
+    /// when its teeth differ, and released), or [`FactorRetention::Keep`] (the curve's
+    /// factors kept, and both members factored whole for the stresses and held: the
+    /// monolithic reference of `tests/face_gear_stress.rs`, with both whole factors'
+    /// memory).
     pub fn compute_retaining(
         drive: &FaceGearDrive,
         settings: &StiffnessSettings,

@@ -44,10 +44,12 @@
 //! Units: mm/N (compliance), with the directions used as given.
 
 use faer::linalg::matmul::matmul;
-use faer::linalg::triangular_solve::solve_lower_triangular_in_place;
+use faer::linalg::triangular_solve::{
+    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
+};
 use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
 use faer::sparse::linalg::cholesky::supernodal::SupernodalLltRef;
-use faer::{Accum, Mat, MatRef, Par};
+use faer::{Accum, Mat, MatMut, MatRef, Par};
 use nalgebra::{DMatrix, Vector3};
 use rayon::prelude::*;
 
@@ -96,6 +98,67 @@ fn panel_count(raw: &SymbolicCholeskyRaw<usize>) -> usize {
     match raw {
         SymbolicCholeskyRaw::Supernodal(s) => s.n_supernodes(),
         SymbolicCholeskyRaw::Simplicial(s) => s.nrows(),
+    }
+}
+
+/// The forward ($L^{-1}$, `transpose` false) or back ($L^{-\top}$) substitution of
+/// dense columns in elimination order over every panel of `chol`, in place and
+/// sequential inside (the same bits whatever the thread count). A full solve is the two
+/// in turn; [`super::sectors::SectorCondenser::solve_loads`] changes the $\Gamma$ rows
+/// between them.
+pub(crate) fn substitute_dense(chol: &Cholesky, mut x: MatMut<'_, f64>, transpose: bool) {
+    let sym = chol.symbolic().faer_symbolic();
+    let (raw, values) = (sym.raw(), chol.values());
+    let width = x.ncols();
+    let mut tmp = Mat::<f64>::zeros(0, 0);
+    let count = panel_count(raw);
+    let order: Box<dyn Iterator<Item = usize>> = if transpose {
+        Box::new((0..count).rev())
+    } else {
+        Box::new(0..count)
+    };
+    for p in order {
+        let pn = panel(raw, values, p);
+        let (top, rest) = pn.val.split_at_row(pn.ncols);
+        tmp.resize_with(rest.nrows(), width, |_, _| 0.0);
+        if transpose {
+            for (idx, &r) in pn.pattern.iter().enumerate() {
+                for j in 0..width {
+                    tmp[(idx, j)] = x[(r, j)];
+                }
+            }
+            let mut own = x.as_mut().subrows_mut(pn.start, pn.ncols);
+            if rest.nrows() > 0 {
+                matmul(
+                    own.as_mut(),
+                    Accum::Add,
+                    rest.transpose(),
+                    tmp.as_ref(),
+                    -1.0,
+                    Par::Seq,
+                );
+            }
+            solve_upper_triangular_in_place(top.transpose(), own, Par::Seq);
+        } else {
+            let mut own = x.as_mut().subrows_mut(pn.start, pn.ncols);
+            solve_lower_triangular_in_place(top, own.as_mut(), Par::Seq);
+            if rest.nrows() == 0 {
+                continue;
+            }
+            matmul(
+                tmp.as_mut(),
+                Accum::Replace,
+                rest,
+                own.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+            for (idx, &r) in pn.pattern.iter().enumerate() {
+                for j in 0..width {
+                    x[(r, j)] -= tmp[(idx, j)];
+                }
+            }
+        }
     }
 }
 

@@ -62,6 +62,8 @@ use crate::math::rotation_about;
 
 const NONE: usize = usize::MAX;
 
+mod solve;
+
 /// The sector of each element and each sector's rotation about the member axis.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SectorLayout {
@@ -499,6 +501,15 @@ impl SectorCondenser {
         Ok(())
     }
 
+    /// The elimination position of each sector equation (`None`: no permutation).
+    fn elimination_positions(&self) -> Option<Vec<usize>> {
+        self.chol
+            .symbolic()
+            .faer_symbolic()
+            .perm()
+            .map(|p| p.arrays().1.to_vec())
+    }
+
     /// Free equations of the whole member (the monolithic model's).
     pub fn member_equations(&self) -> usize {
         self.member_equations
@@ -529,12 +540,7 @@ impl SectorCondenser {
     ) -> Result<DMatrix<f64>, FeError> {
         check_directions(nodes, directions)?;
         let member_nodes = self.dec.home.len();
-        let inv = self
-            .chol
-            .symbolic()
-            .faer_symbolic()
-            .perm()
-            .map(|p| p.arrays().1.to_vec());
+        let inv = self.elimination_positions();
         // Interior columns (sector, elimination-ordered entries), Γ columns NONE.
         let mut cols: Vec<(usize, Vec<(usize, f64)>)> = Vec::with_capacity(nodes.len());
         for (&g, d) in nodes.iter().zip(directions) {

@@ -43,5 +43,5 @@ pub(crate) use compliance_pool::CompliancePool;
 pub use error::LoadedContactError;
 pub use proximity::FaceSearch;
 pub use tooth_stress::{
-    FaceForce, RootStress, body_stresses, fillet_nodes, nodal_loads, root_stresses,
+    FaceForce, RootStress, body_stresses, field_stresses, fillet_nodes, nodal_loads, root_stresses,
 };

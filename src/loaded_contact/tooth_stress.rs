@@ -34,7 +34,7 @@ use nalgebra::{Point3, Vector3};
 use super::LoadedContactError;
 use crate::fe::member_model::MemberModel;
 use crate::fe::stress::{NodalStresses, nodal_stresses, principal};
-use crate::fe::{FeError, NodalLoad};
+use crate::fe::{ElementKind, FeError, IsotropicElastic, NodalLoad};
 use crate::geometry::curve::Side;
 use crate::geometry::deviation::Member;
 use crate::geometry::sampling::Region;
@@ -75,18 +75,32 @@ pub fn body_stresses(
     // A sequential substitution gives the same bits whatever the thread count.
     let mut x = model.system.load_matrix(cases)?;
     model.solve_reduced_in_place(x.as_mut(), faer::Par::Seq)?;
-    (0..x.ncols())
+    let fields = (0..x.ncols())
         .map(|j| {
             let col: Vec<f64> = (0..x.nrows()).map(|i| x[(i, j)]).collect();
-            let u = model.system.displacements(&col)?;
-            nodal_stresses(
-                &model.nodes,
-                &model.elements,
-                &u,
-                &model.material,
-                model.kind,
-            )
-            .map_err(LoadedContactError::from)
+            model.system.displacements(&col)
+        })
+        .collect::<Result<Vec<_>, FeError>>()?;
+    field_stresses(
+        (&model.nodes, &model.elements),
+        &model.material,
+        model.kind,
+        &fields,
+    )
+}
+
+/// Nodal stresses of the hexahedra `elements` over `nodes` (mm) under each
+/// displacement field of `fields` (mm per node).
+pub fn field_stresses(
+    (nodes, elements): (&[Point3<f64>], &[[usize; 8]]),
+    material: &IsotropicElastic,
+    kind: ElementKind,
+    fields: &[Vec<Vector3<f64>>],
+) -> Result<Vec<NodalStresses>, LoadedContactError> {
+    fields
+        .iter()
+        .map(|u| {
+            nodal_stresses(nodes, elements, u, material, kind).map_err(LoadedContactError::from)
         })
         .collect()
 }

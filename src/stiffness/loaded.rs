@@ -404,8 +404,8 @@ impl<'a> ContactModel<'a> {
         self.context.factored(body)
     }
 
-    /// Drops a member's FE model and factor (the stresses of one member after the
-    /// other); [`Self::member_model`] factors it again. Its condensed flank compliance
+    /// Drops a member's FE model and factor, or its sectors' (the stresses of one
+    /// member after the other); [`Self::member_model`] factors it again. Its condensed flank compliance
     /// stays.
     pub fn release_model(&mut self, member: Member) {
         let body = match member {
@@ -413,7 +413,41 @@ impl<'a> ContactModel<'a> {
             Member::FaceGear => &mut self.face_gear,
         };
         body.model = None;
+        body.sectors = None;
         body.pool.release_condenser();
+    }
+
+    /// Builds a member's sector factor and interface matrix again if they were
+    /// released (a factor phase, one tooth's factor instead of the member's), for
+    /// [`Self::held_sectors`]. `false` when the member is not solved by sectors (its
+    /// teeth are not copies of one sector, or another compliance method was chosen).
+    pub fn prepare_sectors(&mut self, member: Member) -> Result<bool, StiffnessError> {
+        let body = match member {
+            Member::Pinion => &mut self.pinion,
+            Member::FaceGear => &mut self.face_gear,
+        };
+        if body.pool.method() != ComplianceMethod::Sectors {
+            return Ok(false);
+        }
+        if body.sectors.is_none() {
+            body.sectors = self.context.factor_sectors(body)?;
+        }
+        Ok(body.sectors.is_some())
+    }
+
+    /// A member's sector factor and interface matrix if they are held
+    /// ([`crate::fe::sectors::SectorCondenser::solve_loads`] solves the whole member on
+    /// them).
+    pub fn held_sectors(&self, member: Member) -> Option<&SectorCondenser> {
+        match member {
+            Member::Pinion => self.pinion.sectors.as_ref(),
+            Member::FaceGear => self.face_gear.sectors.as_ref(),
+        }
+    }
+
+    /// The material and element both members are assembled with.
+    pub fn material_and_element(&self) -> (&IsotropicElastic, ElementKind) {
+        (&self.context.material, self.context.element)
     }
 
     /// A member's FE model if it is held (always with [`FactorRetention::Keep`] once
