@@ -210,15 +210,64 @@ fn patch_test_hex20_gauss_and_nodal_stresses_are_exact_on_a_distorted_element() 
     assert!(err < PATCH_TOL);
 }
 
-#[test]
-fn patch_test_nodal_stresses_of_a_distorted_mesh_are_the_constant_stress() {
+/// A 3 x 3 x 3 box of unit cubes with every node moved by up to 0.25 (distorted
+/// elements).
+fn jittered_box(mut seed: u64) -> BoxMesh {
     let mut m = BoxMesh::new([3.0, 3.0, 3.0], [3, 3, 3]);
-    let mut seed = 7;
     for p in m.nodes.iter_mut() {
         for c in 0..3 {
             p[c] += 0.25 * jitter(&mut seed);
         }
     }
+    m
+}
+
+/// Several fields at once (the stress stage's positions): each element's blocks are
+/// shared, so a linear field still gives its constant stress (the patch test, C3D8 and
+/// C3D8I), twice the field twice the stress, and a non-linear field the bits of the one-field
+/// recovery, for the three element kinds.
+#[test]
+fn nodal_stresses_of_several_fields_are_those_of_each_field() {
+    let m = jittered_box(11);
+    let (a, c, exact) = linear_field();
+    let linear: Vec<_> = m.nodes.iter().map(|p| a * p.coords + c).collect();
+    let double: Vec<_> = linear.iter().map(|u| 2.0 * u).collect();
+    let bent: Vec<_> = m
+        .nodes
+        .iter()
+        .map(|p| Vector3::new(1e-3 * p.x * p.y, -2e-3 * p.z * p.z, 5e-4 * p.x * p.z))
+        .collect();
+    let fields = vec![linear, double, bent.clone()];
+    for kind in [
+        ElementKind::C3D8,
+        ElementKind::C3D8I,
+        ElementKind::C3D8ICalculix,
+    ] {
+        let many =
+            stress::nodal_stresses_of_fields(&m.nodes, &m.elements, &fields, &material(), kind)
+                .expect("fields");
+        // CalculiX's mode scaling does not pass the patch test on distorted elements
+        // (its known defect, the reason for `ModeScaling::PatchTest`).
+        if kind != ElementKind::C3D8ICalculix {
+            let err = many[0]
+                .stress
+                .iter()
+                .map(|s| rel_err(s, &exact))
+                .fold(0.0, f64::max);
+            assert!(err < PATCH_TOL, "{kind:?}: {err:e}");
+        }
+        for (s1, s2) in many[0].stress.iter().zip(&many[1].stress) {
+            assert!(rel_err(&(s2 / 2.0), s1) < 1e-12, "{kind:?}: {s1:?} {s2:?}");
+        }
+        let one = stress::nodal_stresses(&m.nodes, &m.elements, &bent, &material(), kind)
+            .expect("one field");
+        assert_eq!(many[2].stress, one.stress, "{kind:?}");
+    }
+}
+
+#[test]
+fn patch_test_nodal_stresses_of_a_distorted_mesh_are_the_constant_stress() {
+    let m = jittered_box(7);
     let (a, c, exact) = linear_field();
     let u: Vec<_> = m.nodes.iter().map(|p| a * p.coords + c).collect();
     for kind in [ElementKind::C3D8, ElementKind::C3D8I] {

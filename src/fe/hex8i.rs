@@ -82,6 +82,27 @@ pub fn mode_blocks(
     element: usize,
     scaling: ModeScaling,
 ) -> Result<ModeBlocks, FeError> {
+    blocks(x, d, element, scaling, true)
+}
+
+/// [`mode_blocks`] without $K_{uu}$ (left zero): what the stress recovery needs, the
+/// mode coupling and the strain operators, at about half the cost.
+pub fn recovery_blocks(
+    x: &[Point3<f64>; 8],
+    d: &Matrix6<f64>,
+    element: usize,
+    scaling: ModeScaling,
+) -> Result<ModeBlocks, FeError> {
+    blocks(x, d, element, scaling, false)
+}
+
+fn blocks(
+    x: &[Point3<f64>; 8],
+    d: &Matrix6<f64>,
+    element: usize,
+    scaling: ModeScaling,
+    with_kuu: bool,
+) -> Result<ModeBlocks, FeError> {
     let j0 = jacobian(x, &shape_gradients([0.0; 3]));
     let det0 = j0.determinant();
     if det0.is_nan() || det0 <= 0.0 {
@@ -116,9 +137,10 @@ pub fn mode_blocks(
             dp[k] = -2.0 * xi[k];
             put_gradient(&mut g, 3 * k, &(j0it * dp * scale));
         }
-        let db = d * b * det;
         let dg = d * g * det;
-        kuu += b.transpose() * db;
+        if with_kuu {
+            kuu += b.transpose() * (d * b * det);
+        }
         kua += b.transpose() * dg;
         kaa += g.transpose() * dg;
         bs[p] = b;

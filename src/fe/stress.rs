@@ -113,9 +113,40 @@ pub fn hex8_gauss_stresses(
         ElementKind::C3D8I => ModeScaling::PatchTest,
         ElementKind::C3D8ICalculix => ModeScaling::Calculix,
     };
-    let m = hex8i::mode_blocks(x, d, element, scaling)?;
-    let alpha = m.modes(&ue);
-    Ok(std::array::from_fn(|g| d * (m.b[g] * ue + m.g[g] * alpha)))
+    let m = hex8i::recovery_blocks(x, d, element, scaling)?;
+    Ok(stresses_of(&m, &ue, d))
+}
+
+/// $D (B_g u + G_g \alpha)$ at the Gauss points, $\alpha$ the condensed modes of `ue`.
+fn stresses_of(m: &hex8i::ModeBlocks, ue: &SVector<f64, 24>, d: &Matrix6<f64>) -> [Stress; 8] {
+    let alpha = m.modes(ue);
+    std::array::from_fn(|g| d * (m.b[g] * ue + m.g[g] * alpha))
+}
+
+/// [`hex8_gauss_stresses`] of several displacement fields of one element, its blocks
+/// computed once.
+fn hex8_gauss_stresses_of_fields(
+    kind: ElementKind,
+    x: &[Point3<f64>; 8],
+    fields: &[[Vector3<f64>; 8]],
+    d: &Matrix6<f64>,
+    element: usize,
+) -> Result<Vec<[Stress; 8]>, FeError> {
+    let scaling = match kind {
+        ElementKind::C3D8 => {
+            return fields
+                .iter()
+                .map(|u| compatible_stresses(x, &stacked(u), d, element))
+                .collect();
+        }
+        ElementKind::C3D8I => ModeScaling::PatchTest,
+        ElementKind::C3D8ICalculix => ModeScaling::Calculix,
+    };
+    let m = hex8i::recovery_blocks(x, d, element, scaling)?;
+    Ok(fields
+        .iter()
+        .map(|u| stresses_of(&m, &stacked(u), d))
+        .collect())
 }
 
 /// $D B_g u$ at the 2x2x2 points of the trilinear element.
@@ -291,6 +322,38 @@ pub fn gauss_stresses(
             let x = conn.map(|n| nodes[n]);
             let u = conn.map(|n| displacements[n]);
             hex8_gauss_stresses(kind, &x, &u, &d, e)
+        })
+        .collect()
+}
+
+/// [`nodal_stresses`] of several displacement fields of one body, each element's
+/// strain and mode blocks computed once for all fields (the same values as field by
+/// field).
+pub fn nodal_stresses_of_fields(
+    nodes: &[Point3<f64>],
+    elements: &[[usize; 8]],
+    fields: &[Vec<Vector3<f64>>],
+    material: &IsotropicElastic,
+    kind: ElementKind,
+) -> Result<Vec<NodalStresses>, FeError> {
+    for u in fields {
+        check_mesh(nodes.len(), elements, u.len())?;
+    }
+    let d = material.d_matrix();
+    let per_element: Vec<Vec<[Stress; 8]>> = elements
+        .par_iter()
+        .enumerate()
+        .map(|(e, conn)| {
+            let x = conn.map(|n| nodes[n]);
+            let u: Vec<[Vector3<f64>; 8]> = fields.iter().map(|f| conn.map(|n| f[n])).collect();
+            let gauss = hex8_gauss_stresses_of_fields(kind, &x, &u, &d, e)?;
+            Ok(gauss.iter().map(extrapolate_to_corners).collect())
+        })
+        .collect::<Result<_, FeError>>()?;
+    (0..fields.len())
+        .map(|k| {
+            let field: Vec<[Stress; 8]> = per_element.iter().map(|e| e[k]).collect();
+            average_at_nodes(nodes.len(), elements, &field)
         })
         .collect()
 }

@@ -33,7 +33,7 @@ use nalgebra::{Point3, Vector3};
 
 use super::LoadedContactError;
 use crate::fe::member_model::MemberModel;
-use crate::fe::stress::{NodalStresses, nodal_stresses, principal};
+use crate::fe::stress::{NodalStresses, nodal_stresses_of_fields, principal};
 use crate::fe::{ElementKind, FeError, IsotropicElastic, NodalLoad};
 use crate::geometry::curve::Side;
 use crate::geometry::deviation::Member;
@@ -97,12 +97,9 @@ pub fn field_stresses(
     kind: ElementKind,
     fields: &[Vec<Vector3<f64>>],
 ) -> Result<Vec<NodalStresses>, LoadedContactError> {
-    fields
-        .iter()
-        .map(|u| {
-            nodal_stresses(nodes, elements, u, material, kind).map_err(LoadedContactError::from)
-        })
-        .collect()
+    Ok(nodal_stresses_of_fields(
+        nodes, elements, fields, material, kind,
+    )?)
 }
 
 /// The largest tension-side fillet stress of one tooth.
