@@ -334,9 +334,15 @@ fn report_shows_the_stress_output_of_the_run_folder() {
 /// every worn flank node's `wear_depth` is its distance from the same node of the new
 /// deck (the worn flank $R - h n$ moves it by $h$ along the unit normal; the nodes
 /// inside the teeth follow the flank and carry no depth); each member's
-/// largest `wear_depth` is the mesh summary's (as printed), and lies near the wear
-/// summary's largest depth of that member (the wear grid's nodes, which the mesh's
-/// nodes do not sample: within 20 %).
+/// largest `wear_depth` is the mesh summary's (as printed), and is at most the wear
+/// summary's largest depth of that member: the mesh's flank nodes sample the worn
+/// surface, which never rises above its deepest wear-grid node (`wear::pchip`;
+/// `tests/wear_face_gear.rs` samples it 5 x 5 times finer than the grid and finds the
+/// grid's maximum to 1e-12). The mesh's nodes do not sample the wear grid's: they read
+/// the face gear's deepest wear to 1.5 % (1.849 against 1.878 um at 15e7 cycles), but
+/// the pinion's deepest node is a one-node spike at its form limit (19.84 um beside
+/// 13.9 and 12.2 um; an edge value, which `tests/worn_state_convergence.rs` finds
+/// unconverged) and the mesh reads 16.5 um there: hence the 25 % bound below.
 #[test]
 #[ignore = "needs /usr/bin/python3 with meshio (Debian python3-meshio)"]
 fn meshio_reads_the_worn_mesh_of_run() {
@@ -400,8 +406,9 @@ print(json.dumps(out))
             .and_then(|a| a.last())
             .and_then(Value::as_f64)
             .unwrap();
+        eprintln!("{member}: largest VTU wear {vtu} um, the wear grid's {grid} um");
         assert!(
-            (vtu / grid - 1.0).abs() < 0.2,
+            vtu <= grid * (1.0 + 1e-9) && vtu > 0.75 * grid,
             "{member}: largest nodal wear {vtu} um, the wear grid's {grid} um"
         );
     }
