@@ -134,7 +134,7 @@ impl ShaftElement {
     ///
     /// # Errors
     /// [`RotorError::Invalid`] naming the field when a dimension or constant is not
-    /// positive, [`RotorError::Failed`] when the bore is not smaller than the outer
+    /// positive, [`RotorError::NotInside`] when the bore is not smaller than the outer
     /// diameter.
     pub fn new(
         length: f64,
@@ -163,11 +163,12 @@ impl ShaftElement {
         }
         if !(inner_diameter.is_finite() && inner_diameter >= 0.0 && inner_diameter < outer_diameter)
         {
-            return Err(RotorError::Failed {
-                step: "shaft element",
-                reason: format!(
-                    "inner_diameter must be in [0, outer_diameter = {outer_diameter}), got {inner_diameter}"
-                ),
+            return Err(RotorError::NotInside {
+                part: "shaft element",
+                field: "inner_diameter",
+                value: inner_diameter,
+                limit_field: "outer_diameter",
+                limit: outer_diameter,
             });
         }
         Ok(Self {

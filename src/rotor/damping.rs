@@ -21,19 +21,21 @@ impl Rayleigh {
     /// `omega2` (rad/s).
     ///
     /// # Errors
-    /// [`RotorError::Failed`] when a frequency is not positive or both are equal.
+    /// [`RotorError::Invalid`] when a frequency is not positive,
+    /// [`RotorError::EqualFrequencies`] when both are equal.
     pub fn fit(omega1: f64, zeta1: f64, omega2: f64, zeta2: f64) -> Result<Self, RotorError> {
-        if !(omega1 > 0.0 && omega2 > 0.0 && omega1.is_finite() && omega2.is_finite()) {
-            return Err(RotorError::Failed {
-                step: "Rayleigh damping",
-                reason: format!("mode frequencies must be positive, got {omega1} and {omega2}"),
-            });
+        for (field, value) in [("omega1", omega1), ("omega2", omega2)] {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(RotorError::Invalid(crate::math::InvalidValue {
+                    part: "Rayleigh damping",
+                    field,
+                    value,
+                    expected: "positive and finite",
+                }));
+            }
         }
         if (omega2 - omega1).abs() <= 1e-12 * omega1.max(omega2) {
-            return Err(RotorError::Failed {
-                step: "Rayleigh damping",
-                reason: format!("the two mode frequencies must differ, both are {omega1}"),
-            });
+            return Err(RotorError::EqualFrequencies { omega: omega1 });
         }
         let beta = 2.0 * (zeta2 * omega2 - zeta1 * omega1) / (omega2 * omega2 - omega1 * omega1);
         Ok(Self {

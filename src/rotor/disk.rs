@@ -35,8 +35,8 @@ impl Disk {
     /// The annulus `bore_radius`..`outer_radius`, `width` wide (mm), of `density`.
     ///
     /// # Errors
-    /// [`RotorError::Failed`] naming the field when a size is not positive or the bore is
-    /// not inside the outer radius.
+    /// [`RotorError::Invalid`] naming the field when a size is not positive,
+    /// [`RotorError::NotInside`] when the bore is not inside the outer radius.
     pub fn annulus(
         bore_radius: f64,
         outer_radius: f64,
@@ -58,11 +58,12 @@ impl Disk {
             }
         }
         if !(bore_radius.is_finite() && (0.0..outer_radius).contains(&bore_radius)) {
-            return Err(RotorError::Failed {
-                step: "rigid disk",
-                reason: format!(
-                    "bore_radius must be in [0, outer_radius = {outer_radius}), got {bore_radius}"
-                ),
+            return Err(RotorError::NotInside {
+                part: "rigid disk",
+                field: "bore_radius",
+                value: bore_radius,
+                limit_field: "outer_radius",
+                limit: outer_radius,
             });
         }
         let s = outer_radius.powi(2) + bore_radius.powi(2);

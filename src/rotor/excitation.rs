@@ -49,6 +49,7 @@ use crate::cylindrical::potential_energy::mesh_stiffness;
 use crate::excitation::FourierStiffness;
 use crate::excitation::hunting::gcd;
 use crate::excitation::pitch_error::{PitchDeviations, mesh_gaps};
+use crate::math::InvalidValue;
 use crate::rotor::RotorError;
 use crate::rotor::geared::GearedRotor;
 use std::f64::consts::TAU;
@@ -93,11 +94,27 @@ pub struct PeriodSamples {
     pub error: Vec<f64>,
 }
 
-fn check(reason: String) -> RotorError {
-    RotorError::Failed {
-        step: "mesh excitation",
-        reason,
+const PART: &str = "mesh excitation";
+
+fn invalid(field: &'static str, value: f64, expected: &'static str) -> RotorError {
+    RotorError::Invalid(InvalidValue {
+        part: PART,
+        field,
+        value,
+        expected,
+    })
+}
+
+fn check_samples_per_mesh(samples_per_mesh: usize) -> Result<(), RotorError> {
+    if samples_per_mesh < 4 {
+        return Err(RotorError::CountBelow {
+            part: PART,
+            field: "samples_per_mesh",
+            got: samples_per_mesh,
+            min: 4,
+        });
     }
+    Ok(())
 }
 
 impl MeshExcitation {
@@ -106,22 +123,18 @@ impl MeshExcitation {
         cycle_stiffness: Vec<f64>,
         source: StiffnessSource,
     ) -> Result<Self, RotorError> {
-        if teeth.contains(&0) {
-            return Err(check(format!("teeth must be positive, got {teeth:?}")));
+        for (field, z) in [("teeth[0]", teeth[0]), ("teeth[1]", teeth[1])] {
+            if z == 0 {
+                return Err(invalid(field, f64::from(z), "positive"));
+            }
         }
         let samples_per_mesh = cycle_stiffness.len();
-        if samples_per_mesh < 4 {
-            return Err(check(format!(
-                "at least 4 samples per mesh cycle are needed, got {samples_per_mesh}"
-            )));
-        }
+        check_samples_per_mesh(samples_per_mesh)?;
         if let Some(k) = cycle_stiffness
             .iter()
             .find(|k| !(k.is_finite() && **k > 0.0))
         {
-            return Err(check(format!(
-                "the mesh stiffness must be positive and finite, got {k} N/mm"
-            )));
+            return Err(invalid("k_m", *k, "positive and finite"));
         }
         let (z1, z2) = (u64::from(teeth[0]), u64::from(teeth[1]));
         let meshes = (z1 * z2 / gcd(z1, z2)) as usize;
@@ -142,8 +155,8 @@ impl MeshExcitation {
     /// as here.
     ///
     /// # Errors
-    /// [`RotorError::Failed`] when the LTCA does not cover the whole hunting period or a
-    /// stiffness is not positive.
+    /// [`RotorError::PartialPeriod`] when the LTCA does not cover the whole hunting
+    /// period, [`RotorError::Invalid`] when a stiffness is not positive.
     pub fn from_hunting_ltca(ltca: &HuntingLtca) -> Result<Self, RotorError> {
         let n_s = ltca.positions_per_mesh;
         let teeth = ltca.teeth.map(|z| z as u32);
@@ -156,15 +169,14 @@ impl MeshExcitation {
         let mut exc = Self::new(teeth, cycle, StiffnessSource::Ltca)?;
         let meshes = exc.meshes();
         if stiffness.len() != meshes * n_s {
-            return Err(check(format!(
-                "the LTCA holds {} samples, the hunting period {meshes} x {n_s}",
-                stiffness.len()
-            )));
+            return Err(RotorError::PartialPeriod {
+                samples: stiffness.len(),
+                meshes,
+                positions_per_mesh: n_s,
+            });
         }
         if let Some(k) = stiffness.iter().find(|k| !(k.is_finite() && **k > 0.0)) {
-            return Err(check(format!(
-                "the LTCA mesh stiffness must be positive and finite, got {k} N/mm"
-            )));
+            return Err(invalid("samples.mesh_stiffness", *k, "positive and finite"));
         }
         exc.cycle_stiffness
             .iter_mut()
@@ -179,8 +191,8 @@ impl MeshExcitation {
     /// A constant $k_m$ (N/mm) for `teeth`.
     ///
     /// # Errors
-    /// [`RotorError::Failed`] for a zero tooth count, fewer than 4 samples or a stiffness
-    /// that is not positive.
+    /// [`RotorError::Invalid`] for a zero tooth count or a stiffness that is not
+    /// positive, [`RotorError::CountBelow`] for fewer than 4 samples.
     pub fn constant(
         teeth: [u32; 2],
         k_m: f64,
@@ -198,14 +210,16 @@ impl MeshExcitation {
     /// [`GearedRotor::contact_ratio`].
     ///
     /// # Errors
-    /// [`RotorError::Failed`] when $\varepsilon_\alpha$ is outside $[1, 2]$ (the wave
+    /// [`RotorError::Invalid`] when $\varepsilon_\alpha$ is outside $[1, 2]$ (the wave
     /// alternates one and two pairs) or as [`MeshExcitation::constant`].
     pub fn iso6336(rotor: &GearedRotor, samples_per_mesh: usize) -> Result<Self, RotorError> {
         let eps = rotor.contact_ratio();
         if !(1.0..=2.0).contains(&eps) {
-            return Err(check(format!(
-                "the rectangular wave needs a contact ratio in [1, 2], the pair has {eps:.4}"
-            )));
+            return Err(invalid(
+                "contact_ratio",
+                eps,
+                "in [1, 2] for the rectangular wave",
+            ));
         }
         let order = samples_per_mesh.div_ceil(2).saturating_sub(1);
         let wave = FourierStiffness::pairs_in_contact(rotor.single_stiffness(), eps, TAU, order);
@@ -224,11 +238,7 @@ impl MeshExcitation {
         gearing: &CylindricalGearing,
         samples_per_mesh: usize,
     ) -> Result<Self, RotorError> {
-        if samples_per_mesh < 4 {
-            return Err(check(format!(
-                "at least 4 samples per mesh cycle are needed, got {samples_per_mesh}"
-            )));
-        }
+        check_samples_per_mesh(samples_per_mesh)?;
         let k = mesh_stiffness(gearing, [None, None], samples_per_mesh).k;
         let teeth = [gearing.gears[0].teeth, gearing.gears[1].teeth];
         Self::new(teeth, k, StiffnessSource::PotentialEnergy)
@@ -239,8 +249,9 @@ impl MeshExcitation {
     /// `alpha_t` and base helix angle `beta_b` (rad).
     ///
     /// # Errors
-    /// [`RotorError::Failed`] when a set's tooth count differs from the pair's or `scale` is
-    /// not finite.
+    /// [`RotorError::PitchTeeth`] when a set's tooth count differs from the pair's,
+    /// [`RotorError::Invalid`] when `scale` is not finite, [`RotorError::PitchErrorsHeld`]
+    /// for an LTCA excitation (it holds its own).
     pub fn with_pitch_errors(
         mut self,
         gear1: &PitchDeviations,
@@ -251,23 +262,18 @@ impl MeshExcitation {
     ) -> Result<Self, RotorError> {
         for (i, set) in [gear1, gear2].iter().enumerate() {
             if set.teeth() != self.teeth[i] as usize {
-                return Err(check(format!(
-                    "gear {} has {} teeth, its pitch deviations {}",
-                    i + 1,
-                    self.teeth[i],
-                    set.teeth()
-                )));
+                return Err(RotorError::PitchTeeth {
+                    gear: i + 1,
+                    teeth: self.teeth[i],
+                    deviations: set.teeth(),
+                });
             }
         }
         if !scale.is_finite() {
-            return Err(check(format!(
-                "the pitch-error scale must be finite, got {scale}"
-            )));
+            return Err(invalid("scale", scale, "finite"));
         }
         if self.samples.is_some() {
-            return Err(check(
-                "the LTCA excitation already holds its pitch errors".into(),
-            ));
+            return Err(RotorError::PitchErrorsHeld);
         }
         let [e1, e2] = mesh_gaps(gear1, gear2, alpha_t, beta_b, scale);
         for (j, e) in self.mesh_errors.iter_mut().enumerate() {

@@ -133,20 +133,37 @@ impl GearedRotor {
     /// The assembled model.
     ///
     /// # Errors
-    /// [`RotorError::Failed`] naming the invalid parameter.
+    /// [`RotorError::CountBelow`] or [`RotorError::Odd`] for `elements_per_shaft`,
+    /// [`RotorError::Invalid`] naming any other invalid parameter, or the errors of
+    /// [`RotorModel::validate`].
     pub fn model(&self) -> Result<RotorModel, RotorError> {
         let ne = self.elements_per_shaft;
-        if ne < 2 || !ne.is_multiple_of(2) {
-            return Err(RotorError::Failed {
-                step: "geared rotor",
-                reason: format!("elements_per_shaft must be even and at least 2, got {ne}"),
+        let part = "geared rotor";
+        let field = "elements_per_shaft";
+        if ne < 2 {
+            return Err(RotorError::CountBelow {
+                part,
+                field,
+                got: ne,
+                min: 2,
             });
         }
-        if self.teeth.contains(&0) {
-            return Err(RotorError::Failed {
-                step: "geared rotor",
-                reason: format!("teeth must be positive, got {:?}", self.teeth),
+        if !ne.is_multiple_of(2) {
+            return Err(RotorError::Odd {
+                part,
+                field,
+                got: ne,
             });
+        }
+        for (field, z) in [("teeth[0]", self.teeth[0]), ("teeth[1]", self.teeth[1])] {
+            if z == 0 {
+                return Err(RotorError::Invalid(crate::math::InvalidValue {
+                    part,
+                    field,
+                    value: f64::from(z),
+                    expected: "positive",
+                }));
+            }
         }
         let ratio = [1.0, -f64::from(self.teeth[0]) / f64::from(self.teeth[1])];
         let r = self.pitch_radii();

@@ -96,48 +96,51 @@ impl RotorModel {
     /// Checks that every item refers to an existing node and DOF.
     ///
     /// # Errors
-    /// [`RotorError::Failed`] naming the first item out of range.
+    /// [`RotorError::NoNodes`], [`RotorError::NodeOutOfRange`],
+    /// [`RotorError::MeshOnOneNode`] or [`RotorError::DofOutOfRange`] naming the first
+    /// item out of range.
     pub fn validate(&self) -> Result<(), RotorError> {
-        let bad = |what: String| RotorError::Failed {
-            step: "rotor model",
-            reason: what,
-        };
-        if self.nodes == 0 {
-            return Err(bad("the model has no nodes".into()));
+        let nodes = self.nodes;
+        if nodes == 0 {
+            return Err(RotorError::NoNodes);
         }
+        let out = |item, index, node| RotorError::NodeOutOfRange {
+            item,
+            index,
+            node,
+            nodes,
+        };
         for (i, e) in self.elements.iter().enumerate() {
-            if e.left + 1 >= self.nodes {
-                return Err(bad(format!(
-                    "shaft element {i} needs nodes {} and {}, the model has {}",
-                    e.left,
-                    e.left + 1,
-                    self.nodes
-                )));
+            if e.left + 1 >= nodes {
+                return Err(out("shaft element", i, e.left + 1));
             }
         }
         for (i, d) in self.disks.iter().enumerate() {
-            if d.node >= self.nodes {
-                return Err(bad(format!(
-                    "disk {i} at node {} of {}",
-                    d.node, self.nodes
-                )));
+            if d.node >= nodes {
+                return Err(out("disk", i, d.node));
             }
         }
         for (i, (n, _)) in self.bearings.iter().enumerate() {
-            if *n >= self.nodes {
-                return Err(bad(format!("bearing {i} at node {n} of {}", self.nodes)));
+            if *n >= nodes {
+                return Err(out("bearing", i, *n));
             }
         }
         for (i, m) in self.meshes.iter().enumerate() {
-            if m.pinion >= self.nodes || m.gear >= self.nodes || m.pinion == m.gear {
-                return Err(bad(format!(
-                    "mesh {i} between nodes {} and {} of {}",
-                    m.pinion, m.gear, self.nodes
-                )));
+            if let Some(node) = [m.pinion, m.gear].into_iter().find(|n| *n >= nodes) {
+                return Err(out("mesh", i, node));
+            }
+            if m.pinion == m.gear {
+                return Err(RotorError::MeshOnOneNode {
+                    index: i,
+                    node: m.pinion,
+                });
             }
         }
         if let Some(d) = self.fixed.iter().find(|d| **d >= self.dofs()) {
-            return Err(bad(format!("fixed DOF {d} of {}", self.dofs())));
+            return Err(RotorError::DofOutOfRange {
+                dof: *d,
+                dofs: self.dofs(),
+            });
         }
         Ok(())
     }

@@ -41,7 +41,8 @@ pub struct Modes {
 /// Solves $K\varphi = \omega^2 M\varphi$.
 ///
 /// # Errors
-/// [`RotorError::Failed`] when $M$ is not positive definite or the sizes differ.
+/// [`RotorError::MassNotPositiveDefinite`] when $M$ is not positive definite,
+/// [`RotorError::Shapes`] when the sizes differ.
 ///
 /// # Example
 /// Two equal masses m joined to the ground and to each other by springs k: the
@@ -64,23 +65,21 @@ pub struct Modes {
 /// ```
 pub fn modes(m: &DMatrix<f64>, k: &DMatrix<f64>) -> Result<Modes, RotorError> {
     if m.shape() != k.shape() || m.nrows() != m.ncols() {
-        return Err(RotorError::Failed {
-            step: "rotor modes",
-            reason: format!(
-                "M is {:?} and K {:?}: both must be square and equal",
-                m.shape(),
-                k.shape()
-            ),
+        return Err(RotorError::Shapes {
+            part: "rotor modes",
+            mass: m.shape(),
+            damping: None,
+            stiffness: k.shape(),
         });
     }
-    let chol = m.clone().cholesky().ok_or_else(|| RotorError::Failed {
-        step: "rotor modes",
-        reason: "the mass matrix is not positive definite (a DOF without inertia?)".into(),
-    })?;
+    let chol = m
+        .clone()
+        .cholesky()
+        .ok_or(RotorError::MassNotPositiveDefinite { dofs: m.nrows() })?;
     let l = chol.l();
-    let l_inv = l.clone().try_inverse().ok_or_else(|| RotorError::Failed {
-        step: "rotor modes",
-        reason: "the Cholesky factor of M is singular".into(),
+    let l_inv = l.clone().try_inverse().ok_or(RotorError::Singular {
+        part: "rotor modes",
+        matrix: "the Cholesky factor of M",
     })?;
     let a = &l_inv * k * l_inv.transpose();
     let a = (&a + a.transpose()) * 0.5;
@@ -129,7 +128,7 @@ pub struct WhirlMode {
 /// direction); `c` is the damping matrix, if any.
 ///
 /// # Errors
-/// [`RotorError::Failed`] when $M$ is singular or the eigensolver fails.
+/// As [`modes`], or [`RotorError::WhirlNotConverged`] when the eigensolver fails.
 pub fn whirl_modes(
     m: &DMatrix<f64>,
     k: &DMatrix<f64>,
@@ -165,9 +164,8 @@ pub fn whirl_modes(
         }
         (false, false) => -dm[(i - n, j - n)],
     });
-    let eig = a.eigen().map_err(|e| RotorError::Failed {
-        step: "rotor whirl",
-        reason: format!("eigendecomposition failed: {e:?}"),
+    let eig = a.eigen().map_err(|e| match e {
+        faer::linalg::evd::EvdError::NoConvergence => RotorError::WhirlNotConverged { size: 2 * n },
     })?;
     let (u, s) = (eig.U(), eig.S().column_vector());
     let mut out = Vec::new();
@@ -228,7 +226,8 @@ pub fn whirl_modes(
 /// (full size) if given.
 ///
 /// # Errors
-/// [`RotorError::Failed`] from the model's validation or the eigensolver.
+/// The errors of [`RotorModel::validate`](crate::rotor::RotorModel::validate) and
+/// [`whirl_modes`].
 pub fn campbell(
     model: &crate::rotor::model::RotorModel,
     speeds: &[f64],

@@ -81,61 +81,83 @@ pub struct PeriodicSolution {
     pub residual: f64,
 }
 
-fn check(reason: String) -> RotorError {
-    RotorError::Failed {
-        step: "Newmark steady state",
-        reason,
-    }
-}
+const PART: &str = "Newmark steady state";
+
+const A0_SINGULAR: RotorError = RotorError::Singular {
+    part: PART,
+    matrix: "the effective stiffness A_0",
+};
 
 impl PeriodicSystem {
     fn validate(&self) -> Result<usize, RotorError> {
         let n = self.mass.nrows();
         let square = |m: &DMatrix<f64>| m.nrows() == n && m.ncols() == n;
         if n == 0 || !square(&self.mass) || !square(&self.damping) || !square(&self.stiffness) {
-            return Err(check(format!(
-                "M {:?}, C {:?} and K {:?} must be square and of one size",
-                self.mass.shape(),
-                self.damping.shape(),
-                self.stiffness.shape()
-            )));
+            return Err(RotorError::Shapes {
+                part: PART,
+                mass: self.mass.shape(),
+                damping: Some(self.damping.shape()),
+                stiffness: self.stiffness.shape(),
+            });
         }
-        for (name, len) in [
-            ("mesh row", self.mesh_row.len()),
-            ("constant load", self.constant_load.len()),
-            ("load shape", self.load_shape.len()),
+        for (field, len) in [
+            ("mesh_row", self.mesh_row.len()),
+            ("constant_load", self.constant_load.len()),
+            ("load_shape", self.load_shape.len()),
         ] {
             if len != n {
-                return Err(check(format!(
-                    "the {name} has {len} entries, the system {n}"
-                )));
+                return Err(RotorError::Length {
+                    part: PART,
+                    field,
+                    got: len,
+                    other: "mass",
+                    expected: n,
+                });
             }
         }
         let steps = self.load.len();
-        if steps < 2 || self.mesh_stiffness.len() != steps {
-            return Err(check(format!(
-                "load and mesh stiffness need one sample per step (at least 2), got {} and {}",
-                steps,
-                self.mesh_stiffness.len()
-            )));
+        if steps < 2 {
+            return Err(RotorError::TooFew {
+                part: PART,
+                field: "load",
+                got: steps,
+                min: 2,
+            });
+        }
+        if self.mesh_stiffness.len() != steps {
+            return Err(RotorError::Length {
+                part: PART,
+                field: "mesh_stiffness",
+                got: self.mesh_stiffness.len(),
+                other: "load",
+                expected: steps,
+            });
         }
         if !(self.period.is_finite() && self.period > 0.0) {
-            return Err(check(format!(
-                "the period must be positive, got {}",
-                self.period
-            )));
+            return Err(RotorError::Invalid(crate::math::InvalidValue {
+                part: PART,
+                field: "period",
+                value: self.period,
+                expected: "positive and finite",
+            }));
         }
-        let finite = |m: &[f64]| m.iter().all(|v| v.is_finite());
-        if !(finite(self.mass.as_slice())
-            && finite(self.damping.as_slice())
-            && finite(self.stiffness.as_slice())
-            && finite(self.mesh_row.as_slice())
-            && finite(&self.mesh_stiffness)
-            && finite(self.constant_load.as_slice())
-            && finite(self.load_shape.as_slice())
-            && finite(&self.load))
-        {
-            return Err(check("the system holds a non-finite value".into()));
+        for (field, values) in [
+            ("mass", self.mass.as_slice()),
+            ("damping", self.damping.as_slice()),
+            ("stiffness", self.stiffness.as_slice()),
+            ("mesh_row", self.mesh_row.as_slice()),
+            ("mesh_stiffness", &self.mesh_stiffness),
+            ("constant_load", self.constant_load.as_slice()),
+            ("load_shape", self.load_shape.as_slice()),
+            ("load", &self.load),
+        ] {
+            if let Some(index) = values.iter().position(|v| !v.is_finite()) {
+                return Err(RotorError::NotFinite {
+                    part: PART,
+                    field,
+                    index,
+                });
+            }
         }
         Ok(steps)
     }
@@ -147,27 +169,36 @@ impl PeriodicSystem {
     /// Runs periods to the periodic steady state.
     ///
     /// # Errors
-    /// [`RotorError::Failed`] for inconsistent sizes or values, a singular $M$ or $A_0$, a
-    /// vanishing Sherman-Morrison denominator, or no steady state within
-    /// `settings.max_periods`.
+    /// [`RotorError::Shapes`], [`RotorError::Length`], [`RotorError::TooFew`],
+    /// [`RotorError::NotFinite`] or [`RotorError::Invalid`] for inconsistent sizes or
+    /// values (of the system or the settings), [`RotorError::Singular`] for a singular
+    /// $M$ or $A_0$, [`RotorError::SingularStep`] for a vanishing Sherman-Morrison
+    /// denominator, [`RotorError::Diverged`] for a response that is not finite, or
+    /// [`RotorError::NotConverged`] for no steady state within `settings.max_periods`.
     pub fn steady_state(&self, settings: SteadySettings) -> Result<PeriodicSolution, RotorError> {
         let steps = self.validate()?;
-        if !(settings.tolerance.is_finite() && settings.tolerance > 0.0)
-            || settings.max_periods == 0
-        {
-            return Err(check(format!(
-                "tolerance must be positive and max_periods at least 1, got {} and {}",
-                settings.tolerance, settings.max_periods
-            )));
+        if !(settings.tolerance.is_finite() && settings.tolerance > 0.0) {
+            return Err(RotorError::Invalid(crate::math::InvalidValue {
+                part: PART,
+                field: "tolerance",
+                value: settings.tolerance,
+                expected: "positive and finite",
+            }));
+        }
+        if settings.max_periods == 0 {
+            return Err(RotorError::CountBelow {
+                part: PART,
+                field: "max_periods",
+                got: 0,
+                min: 1,
+            });
         }
         let h = self.period / steps as f64;
         let (a0, a1) = (4.0 / (h * h), 2.0 / h);
         let (m, c, v) = (&self.mass, &self.damping, &self.mesh_row);
         let a_eff = &self.stiffness + m * a0 + c * a1;
         let lu = a_eff.lu();
-        let u = lu
-            .solve(v)
-            .ok_or_else(|| check("the effective stiffness A_0 is singular".into()))?;
+        let u = lu.solve(v).ok_or(A0_SINGULAR)?;
         let vu = v.dot(&u);
         let mass_lu = m.clone().lu();
         let k_of = |kappa: f64| &self.stiffness + v * v.transpose() * kappa;
@@ -182,7 +213,10 @@ impl PeriodicSystem {
         let mut xd = DVector::zeros(v.len());
         let mut xdd = mass_lu
             .solve(&(self.force(0) - k_of(self.mesh_stiffness[0]) * &x))
-            .ok_or_else(|| check("the mass matrix is singular".into()))?;
+            .ok_or(RotorError::Singular {
+                part: PART,
+                matrix: "the mass matrix",
+            })?;
 
         let omega = std::f64::consts::TAU / self.period;
         let mut record = Vec::with_capacity(steps);
@@ -196,14 +230,12 @@ impl PeriodicSystem {
                 let r = self.force(n + 1)
                     + m * (&x * a0 + &xd * (4.0 / h) + &xdd)
                     + c * (&x * a1 + &xd);
-                let y = lu
-                    .solve(&r)
-                    .ok_or_else(|| check("the effective stiffness A_0 is singular".into()))?;
+                let y = lu.solve(&r).ok_or(A0_SINGULAR)?;
                 let denom = 1.0 + kappa * vu;
                 if denom.abs() <= 1e-12 {
-                    return Err(check(format!(
-                        "the mesh stiffness {kappa} makes the step matrix singular"
-                    )));
+                    return Err(RotorError::SingularStep {
+                        mesh_stiffness: kappa,
+                    });
                 }
                 let x_new = &y - &u * (kappa * v.dot(&y) / denom);
                 let xdd_new = (&x_new - &x) * a0 - &xd * (4.0 / h) - &xdd;
@@ -215,7 +247,7 @@ impl PeriodicSystem {
             let v_scale = xd.amax().max(omega * x_scale).max(f64::MIN_POSITIVE);
             residual = ((&x - &x_start).amax() / x_scale).max((&xd - &xd_start).amax() / v_scale);
             if !residual.is_finite() {
-                return Err(check("the response is not finite".into()));
+                return Err(RotorError::Diverged { period });
             }
             if residual < settings.tolerance {
                 return Ok(PeriodicSolution {
@@ -225,9 +257,10 @@ impl PeriodicSystem {
                 });
             }
         }
-        Err(check(format!(
-            "no periodic steady state after {} periods (last change {residual:.3e}, tolerance {:.1e}); more damping or periods",
-            settings.max_periods, settings.tolerance
-        )))
+        Err(RotorError::NotConverged {
+            periods: settings.max_periods,
+            residual,
+            tolerance: settings.tolerance,
+        })
     }
 }

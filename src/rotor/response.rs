@@ -103,41 +103,38 @@ impl ForcedResponse {
     }
 }
 
-fn check(reason: String) -> RotorError {
-    RotorError::Failed {
-        step: "forced response",
-        reason,
-    }
-}
-
 /// The steady forced response of `rotor` under `excitation` (see the module
 /// documentation).
 ///
 /// # Errors
-/// [`RotorError::Failed`] for an invalid rotor, an excitation for other teeth, a speed,
-/// torque or damping ratio out of range, or no steady state.
+/// [`RotorError::TeethMismatch`] for an excitation for other teeth,
+/// [`RotorError::Invalid`] for a torque or damping ratio out of range,
+/// [`RotorError::Excitation`] for a speed out of range, [`RotorError::DriveHeld`] when
+/// the driving torsion is held, or the errors of [`GearedRotor::model`], [`modes`],
+/// [`Rayleigh::fit`] and [`PeriodicSystem::steady_state`].
 pub fn forced_response(
     rotor: &GearedRotor,
     excitation: &MeshExcitation,
     settings: &ResponseSettings,
 ) -> Result<ForcedResponse, RotorError> {
     if excitation.teeth != rotor.teeth {
-        return Err(check(format!(
-            "the excitation is for teeth {:?}, the rotor has {:?}",
-            excitation.teeth, rotor.teeth
-        )));
+        return Err(RotorError::TeethMismatch {
+            excitation: excitation.teeth,
+            rotor: rotor.teeth,
+        });
     }
-    if !(settings.torque_nm.is_finite() && settings.torque_nm > 0.0) {
-        return Err(check(format!(
-            "the torque must be positive, got {} N m",
-            settings.torque_nm
-        )));
-    }
-    if !(settings.damping_ratio.is_finite() && settings.damping_ratio > 0.0) {
-        return Err(check(format!(
-            "the damping ratio must be positive, got {}",
-            settings.damping_ratio
-        )));
+    for (field, value) in [
+        ("torque_nm", settings.torque_nm),
+        ("damping_ratio", settings.damping_ratio),
+    ] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(RotorError::Invalid(crate::math::InvalidValue {
+                part: "forced response",
+                field,
+                value,
+                expected: "positive and finite",
+            }));
+        }
     }
     let hunting = HuntingTooth::new(rotor.teeth[0], rotor.teeth[1], settings.speed_rpm)?;
     let k_mean = excitation.mean_stiffness();
@@ -180,7 +177,7 @@ pub fn forced_response(
     let drive_dof = free
         .iter()
         .position(|&d| d == RZ)
-        .ok_or_else(|| check("the driving shaft's torsion at node 0 is held".into()))?;
+        .ok_or(RotorError::DriveHeld { dof: RZ })?;
     let mut f0 = DVector::zeros(free.len());
     f0[drive_dof] = torque;
     let n = excitation.period_samples();
