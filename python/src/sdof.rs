@@ -82,8 +82,8 @@ pub struct SdofKeywords {
 /// A refusal of the settings as an `OptionError` naming the Python keywords.
 fn refusal(e: SdofSettingError) -> PyErr {
     match e.renamed(keyword) {
-        SdofSettingError::Model(SdofError::Invalid { name, reason }) => {
-            OptionError::new_err(format!("{name}: {reason}"))
+        SdofSettingError::Model(SdofError::Invalid { name, fault }) => {
+            OptionError::new_err(format!("{name}: {fault}"))
         }
         e => OptionError::new_err(e.to_string()),
     }

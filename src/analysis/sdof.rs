@@ -197,9 +197,9 @@ impl SdofSettingError {
         use SdofSettingError::*;
         match self {
             Limit(e) => Limit(e.renamed(name)),
-            Model(SdofError::Invalid { name: n, reason }) => Model(SdofError::Invalid {
+            Model(SdofError::Invalid { name: n, fault }) => Model(SdofError::Invalid {
                 name: name(n),
-                reason,
+                fault,
             }),
             Model(e) => Model(e),
             Conflict { first, second } => Conflict {
@@ -247,9 +247,9 @@ impl SdofModel {
                 ..SdofParams::public(1.0)
             };
             series.validate().map_err(|e| match e {
-                SdofError::Invalid { reason, .. } => SdofError::Invalid {
+                SdofError::Invalid { fault, .. } => SdofError::Invalid {
                     name: "model.stiffness",
-                    reason,
+                    fault,
                 },
                 e => e,
             })?;

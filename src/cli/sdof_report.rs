@@ -112,8 +112,8 @@ pub struct SdofArgs {
 /// flags ([`limits::option_name`]).
 fn setting_error(e: SdofSettingError) -> CliError {
     match e.renamed(limits::option_name) {
-        SdofSettingError::Model(SdofError::Invalid { name, reason }) => {
-            command_line(format!("{name}: {reason}"))
+        SdofSettingError::Model(SdofError::Invalid { name, fault }) => {
+            command_line(format!("{name}: {fault}"))
         }
         e => command_line(e.to_string()),
     }

@@ -55,7 +55,7 @@
 use super::bifurcation::{BifurcationPoint, Sweep};
 use super::lyapunov::{SdofOptions, SdofRun, simulate};
 use super::poincare::{Motion, SectionAnalysis, SectionTolerances, classify};
-use super::sdof::{SdofError, SdofParams};
+use super::sdof::{SdofError, SdofFault, SdofParams, SyntaxFault, invalid};
 use crate::math::SplitMix64;
 use nalgebra::Vector2;
 use rayon::prelude::*;
@@ -67,11 +67,28 @@ pub const MAX_BASIN_AXIS: usize = 512;
 /// Largest number of basin grid points.
 pub const MAX_BASIN_POINTS: usize = 65_536;
 
-fn invalid(name: &'static str, reason: impl Into<String>) -> SdofError {
-    SdofError::Invalid {
+/// A text option of `name` that does not parse.
+fn syntax(name: &'static str, text: &str, fault: SyntaxFault, form: &'static str) -> SdofError {
+    invalid(
         name,
-        reason: reason.into(),
+        SdofFault::Syntax {
+            text: text.to_string(),
+            fault,
+            form,
+        },
+    )
+}
+
+/// A finite, non-empty range `a:b` of the `axis` coordinate of the option `name`.
+fn check_range(name: &'static str, axis: &'static str, a: f64, b: f64) -> Result<(), SdofError> {
+    let (from, to) = (a, b);
+    if !(a.is_finite() && b.is_finite()) {
+        return Err(invalid(name, SdofFault::RangeNotFinite { axis, from, to }));
     }
+    if a >= b {
+        return Err(invalid(name, SdofFault::EmptyRange { axis, from, to }));
+    }
+    Ok(())
 }
 
 /// A box of initial states $[x_a, x_b] \times [v_a, v_b]$.
@@ -81,36 +98,75 @@ pub struct StartBox {
     pub v: [f64; 2],
 }
 
-/// Parses a finite number.
-fn number(name: &'static str, whole: &str, t: &str) -> Result<f64, SdofError> {
+/// Parses a finite number of the text `whole` of the form `form`.
+fn number(name: &'static str, whole: &str, form: &'static str, t: &str) -> Result<f64, SdofError> {
     t.trim()
         .parse::<f64>()
         .ok()
         .filter(|v| v.is_finite())
-        .ok_or_else(|| invalid(name, format!("`{whole}`: `{t}` is not a finite number")))
+        .ok_or_else(|| {
+            let token = t.to_string();
+            syntax(name, whole, SyntaxFault::NotANumber { token }, form)
+        })
+}
+
+/// The `:`-separated fields of `r`, a piece of `whole`, if there are `need` of them.
+fn fields<'a>(
+    name: &'static str,
+    whole: &str,
+    form: &'static str,
+    r: &'a str,
+    need: usize,
+) -> Result<Vec<&'a str>, SdofError> {
+    let parts: Vec<&str> = r.split(':').collect();
+    if parts.len() != need {
+        let fault = SyntaxFault::Fields {
+            part: Some(r.to_string()),
+            got: parts.len(),
+            need,
+        };
+        return Err(syntax(name, whole, fault, form));
+    }
+    Ok(parts)
 }
 
 /// Splits `x=...,v=...` into the two right-hand sides.
-fn split_xv<'a>(name: &'static str, s: &'a str, form: &str) -> Result<[&'a str; 2], SdofError> {
-    let bad = |reason: String| invalid(name, format!("`{s}`: {reason} (expected {form})"));
+fn split_xv<'a>(
+    name: &'static str,
+    s: &'a str,
+    form: &'static str,
+) -> Result<[&'a str; 2], SdofError> {
+    let bad = |fault: SyntaxFault| syntax(name, s, fault, form);
     let mut x = None;
     let mut v = None;
     for part in s.split(',') {
-        let (key, rhs) = part
-            .split_once('=')
-            .ok_or_else(|| bad(format!("no `=` in `{part}`")))?;
+        let (key, rhs) = part.split_once('=').ok_or_else(|| {
+            bad(SyntaxFault::NoEquals {
+                part: Some(part.to_string()),
+            })
+        })?;
         let slot = match key.trim() {
             "x" => &mut x,
             "v" => &mut v,
-            other => return Err(bad(format!("unknown coordinate `{other}`"))),
+            other => {
+                return Err(bad(SyntaxFault::UnknownKey {
+                    what: "coordinate",
+                    key: other.to_string(),
+                }));
+            }
         };
         if slot.replace(rhs).is_some() {
-            return Err(bad(format!("`{}` given twice", key.trim())));
+            return Err(bad(SyntaxFault::Twice {
+                key: key.trim().to_string(),
+            }));
         }
     }
     match (x, v) {
         (Some(x), Some(v)) => Ok([x, v]),
-        _ => Err(bad("needs both x and v".into())),
+        _ => Err(bad(SyntaxFault::NeedsBoth {
+            first: "x",
+            second: "v",
+        })),
     }
 }
 
@@ -130,14 +186,11 @@ impl StartBox {
         const FORM: &str = "x=A:B,v=C:D with A < B, C < D";
         let [xs, vs] = split_xv("box", s, FORM)?;
         let range = |r: &str| -> Result<[f64; 2], SdofError> {
-            let parts: Vec<&str> = r.split(':').collect();
-            if parts.len() != 2 {
-                return Err(invalid(
-                    "box",
-                    format!("`{s}`: `{r}` has {} fields, need A:B ({FORM})", parts.len()),
-                ));
-            }
-            Ok([number("box", s, parts[0])?, number("box", s, parts[1])?])
+            let parts = fields("box", s, FORM, r, 2)?;
+            Ok([
+                number("box", s, FORM, parts[0])?,
+                number("box", s, FORM, parts[1])?,
+            ])
         };
         let b = Self {
             x: range(xs)?,
@@ -150,15 +203,7 @@ impl StartBox {
     /// Finite, non-empty ($x_a < x_b$, $v_a < v_b$).
     pub fn validate(&self) -> Result<(), SdofError> {
         for (c, [a, b]) in [("x", self.x), ("v", self.v)] {
-            if !(a.is_finite() && b.is_finite()) {
-                return Err(invalid("box", format!("{c} range {a}:{b} is not finite")));
-            }
-            if a >= b {
-                return Err(invalid(
-                    "box",
-                    format!("empty box: {c} range {a}:{b} needs {a} < {b}"),
-                ));
-            }
+            check_range("box", c, a, b)?;
         }
         Ok(())
     }
@@ -183,7 +228,11 @@ pub fn start_points(
     if n == 0 || n > MAX_STARTS {
         return Err(invalid(
             "starts",
-            format!("must be between 1 and {MAX_STARTS}, got {n}"),
+            SdofFault::CountRange {
+                got: n,
+                min: 1,
+                max: MAX_STARTS,
+            },
         ));
     }
     let at = |r: [f64; 2], s: f64| r[0] + (r[1] - r[0]) * s;
@@ -243,22 +292,16 @@ impl BasinGrid {
         const FORM: &str = "x=A:B:N,v=C:D:M with A < B, C < D, counts >= 2";
         let [xs, vs] = split_xv("basin", s, FORM)?;
         let axis = |r: &str| -> Result<([f64; 2], usize), SdofError> {
-            let parts: Vec<&str> = r.split(':').collect();
-            if parts.len() != 3 {
-                return Err(invalid(
-                    "basin",
-                    format!(
-                        "`{s}`: `{r}` has {} fields, need FROM:TO:COUNT ({FORM})",
-                        parts.len()
-                    ),
-                ));
-            }
-            let count: usize = parts[2]
-                .trim()
-                .parse()
-                .map_err(|_| invalid("basin", format!("`{s}`: `{}` is not a count", parts[2])))?;
+            let parts = fields("basin", s, FORM, r, 3)?;
+            let count: usize = parts[2].trim().parse().map_err(|_| {
+                let token = parts[2].to_string();
+                syntax("basin", s, SyntaxFault::NotACount { token, min: 0 }, FORM)
+            })?;
             Ok((
-                [number("basin", s, parts[0])?, number("basin", s, parts[1])?],
+                [
+                    number("basin", s, FORM, parts[0])?,
+                    number("basin", s, FORM, parts[1])?,
+                ],
                 count,
             ))
         };
@@ -270,16 +313,16 @@ impl BasinGrid {
 
     pub fn validate(&self) -> Result<(), SdofError> {
         for (c, [a, b], n) in [("x", self.x, self.nx), ("v", self.v, self.nv)] {
-            if !(a.is_finite() && b.is_finite()) || a >= b {
-                return Err(invalid(
-                    "basin",
-                    format!("empty or non-finite {c} range {a}:{b} (needs A < B)"),
-                ));
-            }
+            check_range("basin", c, a, b)?;
             if !(2..=MAX_BASIN_AXIS).contains(&n) {
                 return Err(invalid(
                     "basin",
-                    format!("{c} count {n} out of 2..={MAX_BASIN_AXIS}"),
+                    SdofFault::AxisCount {
+                        axis: c,
+                        got: n,
+                        min: 2,
+                        max: MAX_BASIN_AXIS,
+                    },
                 ));
             }
         }
@@ -287,10 +330,12 @@ impl BasinGrid {
         if total > MAX_BASIN_POINTS {
             return Err(invalid(
                 "basin",
-                format!(
-                    "{} x {} = {total} starts exceeds the limit of {MAX_BASIN_POINTS}",
-                    self.nx, self.nv
-                ),
+                SdofFault::TooManyPoints {
+                    nx: self.nx,
+                    nv: self.nv,
+                    total,
+                    max: MAX_BASIN_POINTS,
+                },
             ));
         }
         Ok(())
@@ -465,7 +510,7 @@ pub fn find_attractors(
 ) -> Result<AttractorSet, SdofError> {
     params.validate()?;
     if starts.is_empty() {
-        return Err(invalid("starts", "no starts"));
+        return Err(invalid("starts", SdofFault::NoStarts));
     }
     if let Some(s) = starts
         .iter()
@@ -473,7 +518,7 @@ pub fn find_attractors(
     {
         return Err(invalid(
             "initial",
-            format!("non-finite state ({}, {})", s[0], s[1]),
+            SdofFault::NonFiniteState { x: s[0], v: s[1] },
         ));
     }
     let outcomes: Vec<Result<StartOutcome, SdofError>> = starts
@@ -619,7 +664,10 @@ impl Direction {
             "both" => Ok(Self::Both),
             other => Err(invalid(
                 "continuation",
-                format!("`{other}`: expected up, down or both"),
+                SdofFault::UnknownChoice {
+                    text: other.to_string(),
+                    choices: "up, down or both",
+                },
             )),
         }
     }
@@ -699,7 +747,7 @@ fn branch(
 /// and then the down branch for `Both` (run side by side).
 ///
 /// # Errors
-/// Bad parameters or options, `continuation` for a bad threshold, or the first
+/// Bad parameters or options, `jump_threshold` for a bad threshold, or the first
 /// failing value with its value in the message.
 pub fn continuation(
     base: &SdofParams,
@@ -712,8 +760,11 @@ pub fn continuation(
 ) -> Result<Vec<Branch>, SdofError> {
     if !(jump_threshold.is_finite() && jump_threshold > 0.0 && jump_threshold < 1.0) {
         return Err(invalid(
-            "continuation",
-            format!("jump threshold must be in (0, 1), got {jump_threshold}"),
+            "jump_threshold",
+            SdofFault::Value {
+                value: jump_threshold,
+                expected: "in (0, 1)",
+            },
         ));
     }
     base.validate()?;

@@ -11,7 +11,7 @@
 
 use super::lyapunov::{SdofOptions, SdofRun, simulate};
 use super::poincare::{SectionAnalysis, SectionTolerances, classify};
-use super::sdof::{SdofError, SdofParams};
+use super::sdof::{SdofError, SdofFault, SdofParams, SyntaxFault, invalid};
 use rayon::prelude::*;
 
 /// The swept parameter.
@@ -42,26 +42,47 @@ pub struct Sweep {
 impl Sweep {
     /// Parses `NAME=FROM:TO:COUNT`, NAME `omega` or `load`.
     pub fn parse(s: &str) -> Result<Self, SdofError> {
-        let bad = |reason: String| SdofError::Invalid {
-            name: "sweep",
-            reason: format!("`{s}`: {reason} (expected omega=FROM:TO:COUNT or load=FROM:TO:COUNT)"),
+        let bad = |fault: SyntaxFault| {
+            invalid(
+                "sweep",
+                SdofFault::Syntax {
+                    text: s.to_string(),
+                    fault,
+                    form: "omega=FROM:TO:COUNT or load=FROM:TO:COUNT",
+                },
+            )
         };
-        let (name, range) = s.split_once('=').ok_or_else(|| bad("no `=`".into()))?;
+        let (name, range) = s
+            .split_once('=')
+            .ok_or_else(|| bad(SyntaxFault::NoEquals { part: None }))?;
         let parameter = match name.trim() {
             "omega" => SweepParameter::Omega,
             "load" => SweepParameter::Load,
-            other => return Err(bad(format!("unknown parameter `{other}`"))),
+            other => {
+                return Err(bad(SyntaxFault::UnknownKey {
+                    what: "parameter",
+                    key: other.to_string(),
+                }));
+            }
         };
         let parts: Vec<&str> = range.split(':').collect();
         if parts.len() != 3 {
-            return Err(bad(format!("{} fields after `=`, need 3", parts.len())));
+            return Err(bad(SyntaxFault::Fields {
+                part: None,
+                got: parts.len(),
+                need: 3,
+            }));
         }
         let num = |t: &str| {
             t.trim()
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| bad(format!("`{t}` is not a finite number")))
+                .ok_or_else(|| {
+                    bad(SyntaxFault::NotANumber {
+                        token: t.to_string(),
+                    })
+                })
         };
         let (from, to) = (num(parts[0])?, num(parts[1])?);
         let count: usize = parts[2]
@@ -69,7 +90,12 @@ impl Sweep {
             .parse()
             .ok()
             .filter(|c| *c >= 1)
-            .ok_or_else(|| bad(format!("`{}` is not a count >= 1", parts[2])))?;
+            .ok_or_else(|| {
+                bad(SyntaxFault::NotACount {
+                    token: parts[2].to_string(),
+                    min: 1,
+                })
+            })?;
         let sweep = Sweep {
             parameter,
             from,
@@ -77,7 +103,7 @@ impl Sweep {
             count,
         };
         if parameter == SweepParameter::Omega && from.min(to) <= 0.0 {
-            return Err(bad("omega must stay > 0".into()));
+            return Err(bad(SyntaxFault::OmegaNotPositive { from, to }));
         }
         Ok(sweep)
     }

@@ -27,7 +27,9 @@
 //! the vertex of the parabola through a discrete extremum and its two neighbours
 //! (error $O(\Delta\tau^4)$ on a smooth extremum).
 
-use super::sdof::{RegionSwitch, SdofError, SdofParams, SdofSystem, TangentSystem};
+use super::sdof::{
+    RegionSwitch, SdofError, SdofFault, SdofParams, SdofSystem, TangentSystem, invalid,
+};
 use crate::ode::{Dopri5Params, Observer, OdeError, OdeSystem, Stats, dopri5, rk4};
 use nalgebra::{Matrix2, SVector, Vector2, Vector4};
 
@@ -83,46 +85,42 @@ impl Default for SdofOptions {
 
 impl SdofOptions {
     fn validate(&self) -> Result<(), SdofError> {
-        let bad = |name, reason: String| SdofError::Invalid { name, reason };
         if self.periods == 0 {
-            return Err(bad("periods", "must be at least 1".into()));
+            return Err(invalid("periods", SdofFault::CountBelow { got: 0, min: 1 }));
         }
         if self.samples_per_period < 4 {
-            return Err(bad(
+            return Err(invalid(
                 "samples_per_period",
-                format!("must be at least 4, got {}", self.samples_per_period),
+                SdofFault::CountBelow {
+                    got: self.samples_per_period,
+                    min: 4,
+                },
             ));
         }
         if let Some([x, v]) = self.initial
             && !(x.is_finite() && v.is_finite())
         {
-            return Err(bad("initial", format!("non-finite state ({x}, {v})")));
+            return Err(invalid("initial", SdofFault::NonFiniteState { x, v }));
         }
         let [a, b] = self.initial_tangent;
         if !(a.is_finite() && b.is_finite()) || a.hypot(b) == 0.0 {
-            return Err(bad(
-                "initial_tangent",
-                format!("must be finite and non-zero, got ({a}, {b})"),
-            ));
+            return Err(invalid("initial_tangent", SdofFault::Tangent { a, b }));
         }
         match self.method {
             Method::Dopri5 { rtol, atol } => {
                 if !(rtol > 0.0 && atol > 0.0 && rtol.is_finite() && atol.is_finite()) {
-                    return Err(bad(
-                        "tolerance",
-                        format!("rtol and atol must be > 0, got {rtol}, {atol}"),
-                    ));
+                    return Err(invalid("tolerance", SdofFault::Tolerances { rtol, atol }));
                 }
             }
             Method::Rk4 { steps_per_period } => {
                 if steps_per_period == 0 || steps_per_period % self.samples_per_period != 0 {
-                    return Err(bad(
+                    return Err(invalid(
                         "steps_per_period",
-                        format!(
-                            "must be a positive multiple of samples_per_period ({}), got \
-                             {steps_per_period}",
-                            self.samples_per_period
-                        ),
+                        SdofFault::NotMultiple {
+                            got: steps_per_period,
+                            of: "samples_per_period",
+                            multiple_of: self.samples_per_period,
+                        },
                     ));
                 }
             }

@@ -43,6 +43,7 @@
 //! tangent map over any interval; a periodic orbit whose two multipliers are complex
 //! conjugate has $|\mu| = e^{-\zeta T}$, i.e. the largest Lyapunov exponent $-\zeta$.
 
+use crate::math::short_number;
 use crate::ode::{Observer, OdeSystem};
 use nalgebra::{SVector, Vector2, Vector4};
 use std::cell::Cell;
@@ -51,9 +52,13 @@ use std::f64::consts::PI;
 /// Errors of the SDOF analyses.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SdofError {
-    /// A parameter or option is out of range; `name` is the option's name.
-    #[error("sdof: invalid `{name}`: {reason}")]
-    Invalid { name: &'static str, reason: String },
+    /// A parameter or option is out of range; `name` is the option's name, `fault` what
+    /// is wrong with its value.
+    #[error("sdof: invalid `{name}`: {fault}")]
+    Invalid {
+        name: &'static str,
+        fault: SdofFault,
+    },
     /// A value of a sweep failed.
     #[error("sdof: at {parameter} = {value}: {source}")]
     AtValue {
@@ -71,11 +76,161 @@ pub enum SdofError {
     },
 }
 
-fn invalid(name: &'static str, reason: impl Into<String>) -> SdofError {
-    SdofError::Invalid {
-        name,
-        reason: reason.into(),
+/// What is wrong with the value of an SDOF parameter or option (the `name` of
+/// [`SdofError::Invalid`] says which): the value and its limit as data. The message
+/// follows the option's name (`zeta: must be finite and >= 0, got -1`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SdofFault {
+    /// A value out of its range.
+    #[error("must be {expected}, got {}", short_number(*.value))]
+    Value { value: f64, expected: &'static str },
+    /// A count below its minimum.
+    #[error("must be at least {min}, got {got}")]
+    CountBelow { got: usize, min: usize },
+    /// A count outside `min..=max`.
+    #[error("must be between {min} and {max}, got {got}")]
+    CountRange { got: usize, min: usize, max: usize },
+    /// A count that must be a positive multiple of another setting.
+    #[error("must be a positive multiple of {of} ({multiple_of}), got {got}")]
+    NotMultiple {
+        got: usize,
+        of: &'static str,
+        multiple_of: usize,
+    },
+    /// A series without its first coefficient.
+    #[error("needs at least {first}")]
+    NoCoefficients { first: &'static str },
+    /// A named coefficient out of its range.
+    #[error("{coefficient} must be {expected}, got {}", short_number(*.value))]
+    Coefficient {
+        coefficient: &'static str,
+        value: f64,
+        expected: &'static str,
+    },
+    /// A non-finite coefficient of a series.
+    #[error("non-finite coefficient {}", short_number(*.value))]
+    NonFiniteCoefficient { value: f64 },
+    /// A stiffness series whose variation reaches its mean: $K(\tau)$ would not stay
+    /// positive.
+    #[error(
+        "sum |k_r| = {} >= k0 = {}: K(tau) would not stay positive",
+        short_number(*.variation),
+        short_number(*.k0)
+    )]
+    StiffnessNotPositive { variation: f64, k0: f64 },
+    /// A non-finite state $(x, v)$.
+    #[error("non-finite state ({}, {})", short_number(*.x), short_number(*.v))]
+    NonFiniteState { x: f64, v: f64 },
+    /// A tangent vector that is zero or not finite.
+    #[error("must be finite and non-zero, got ({}, {})", short_number(*.a), short_number(*.b))]
+    Tangent { a: f64, b: f64 },
+    /// Integration tolerances that are not positive and finite.
+    #[error(
+        "rtol and atol must be > 0, got {}, {}",
+        short_number(*.rtol),
+        short_number(*.atol)
+    )]
+    Tolerances { rtol: f64, atol: f64 },
+    /// A range of the `axis` coordinate with a non-finite end.
+    #[error("{axis} range {}:{} is not finite", short_number(*.from), short_number(*.to))]
+    RangeNotFinite {
+        axis: &'static str,
+        from: f64,
+        to: f64,
+    },
+    /// A range of the `axis` coordinate that is empty or reversed.
+    #[error(
+        "empty box: {axis} range {a}:{b} needs {a} < {b}",
+        a = short_number(*.from),
+        b = short_number(*.to)
+    )]
+    EmptyRange {
+        axis: &'static str,
+        from: f64,
+        to: f64,
+    },
+    /// The count of a grid axis outside `min..=max`.
+    #[error("{axis} count {got} out of {min}..={max}")]
+    AxisCount {
+        axis: &'static str,
+        got: usize,
+        min: usize,
+        max: usize,
+    },
+    /// A grid of more points than the limit.
+    #[error("{nx} x {nv} = {total} starts exceeds the limit of {max}")]
+    TooManyPoints {
+        nx: usize,
+        nv: usize,
+        total: usize,
+        max: usize,
+    },
+    /// An empty list of starts.
+    #[error("no starts")]
+    NoStarts,
+    /// A word that is none of the choices.
+    #[error("`{text}`: expected {choices}")]
+    UnknownChoice { text: String, choices: &'static str },
+    /// A text option that does not parse: the text as given, the fault and the form it
+    /// must have.
+    #[error("`{text}`: {fault} (expected {form})")]
+    Syntax {
+        text: String,
+        fault: SyntaxFault,
+        form: &'static str,
+    },
+}
+
+/// Why a text option (`omega=FROM:TO:COUNT`, `x=A:B,v=C:D`) does not parse; the pieces
+/// of the text at fault.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SyntaxFault {
+    /// No `=` (in `part`, the comma-separated piece, where the form has several).
+    #[error("no `=`{}", .part.as_ref().map(|p| format!(" in `{p}`")).unwrap_or_default())]
+    NoEquals { part: Option<String> },
+    /// A key that is none of the form's (`what`: parameter, coordinate).
+    #[error("unknown {what} `{key}`")]
+    UnknownKey { what: &'static str, key: String },
+    /// A key given twice.
+    #[error("`{key}` given twice")]
+    Twice { key: String },
+    /// One of the two keys of the form missing.
+    #[error("needs both {first} and {second}")]
+    NeedsBoth {
+        first: &'static str,
+        second: &'static str,
+    },
+    /// The wrong number of `:`-separated fields after the `=` (of `part`, the
+    /// comma-separated piece, where the form has several).
+    #[error("{}", fields_text(.part.as_deref(), *.got, *.need))]
+    Fields {
+        part: Option<String>,
+        got: usize,
+        need: usize,
+    },
+    /// A field that is not a finite number.
+    #[error("`{token}` is not a finite number")]
+    NotANumber { token: String },
+    /// A field that is not a count (at least `min`, where the form says so).
+    #[error(
+        "`{token}` is not a count{}",
+        if *.min > 0 { format!(" >= {min}") } else { String::new() }
+    )]
+    NotACount { token: String, min: usize },
+    /// A frequency sweep that reaches zero or below.
+    #[error("omega must stay > 0, got {}:{}", short_number(*.from), short_number(*.to))]
+    OmegaNotPositive { from: f64, to: f64 },
+}
+
+fn fields_text(part: Option<&str>, got: usize, need: usize) -> String {
+    match part {
+        Some(p) => format!("`{p}` has {got} fields, need {need}"),
+        None => format!("{got} fields after `=`, need {need}"),
     }
+}
+
+pub(crate) fn invalid(name: &'static str, fault: SdofFault) -> SdofError {
+    SdofError::Invalid { name, fault }
 }
 
 /// The dimensionless parameters of the model (see the module equations).
@@ -136,25 +291,49 @@ impl SdofParams {
         let finite_nonneg = [("zeta", self.zeta), ("backlash", self.backlash)];
         for (name, v) in finite_nonneg {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(invalid(name, format!("must be finite and >= 0, got {v}")));
+                return Err(invalid(
+                    name,
+                    SdofFault::Value {
+                        value: v,
+                        expected: "finite and >= 0",
+                    },
+                ));
             }
         }
         if !self.load.is_finite() {
             return Err(invalid(
                 "load",
-                format!("must be finite, got {}", self.load),
+                SdofFault::Value {
+                    value: self.load,
+                    expected: "finite",
+                },
             ));
         }
         if !(self.omega.is_finite() && self.omega > 0.0) {
             return Err(invalid(
                 "omega",
-                format!("must be finite and > 0, got {}", self.omega),
+                SdofFault::Value {
+                    value: self.omega,
+                    expected: "finite and > 0",
+                },
             ));
         }
         match self.stiffness.first() {
-            None => return Err(invalid("stiffness", "needs at least k0")),
+            None => {
+                return Err(invalid(
+                    "stiffness",
+                    SdofFault::NoCoefficients { first: "k0" },
+                ));
+            }
             Some(k0) if !(k0.is_finite() && *k0 > 0.0) => {
-                return Err(invalid("stiffness", format!("k0 must be > 0, got {k0}")));
+                return Err(invalid(
+                    "stiffness",
+                    SdofFault::Coefficient {
+                        coefficient: "k0",
+                        value: *k0,
+                        expected: "> 0",
+                    },
+                ));
             }
             _ => {}
         }
@@ -164,7 +343,10 @@ impl SdofParams {
             .chain(&self.stiffness_sin)
             .find(|k| !k.is_finite())
         {
-            return Err(invalid("stiffness", format!("non-finite coefficient {k}")));
+            return Err(invalid(
+                "stiffness",
+                SdofFault::NonFiniteCoefficient { value: *k },
+            ));
         }
         let variation: f64 = self.stiffness[1..]
             .iter()
@@ -174,14 +356,17 @@ impl SdofParams {
         if variation >= self.stiffness[0] {
             return Err(invalid(
                 "stiffness",
-                format!(
-                    "sum |k_r| = {variation} >= k0 = {}: K(tau) would not stay positive",
-                    self.stiffness[0]
-                ),
+                SdofFault::StiffnessNotPositive {
+                    variation,
+                    k0: self.stiffness[0],
+                },
             ));
         }
         if let Some(f) = self.ste.iter().find(|f| !f.is_finite()) {
-            return Err(invalid("ste", format!("non-finite coefficient {f}")));
+            return Err(invalid(
+                "ste",
+                SdofFault::NonFiniteCoefficient { value: *f },
+            ));
         }
         Ok(())
     }
@@ -431,5 +616,59 @@ mod tests {
             p.validate(),
             Err(SdofError::Invalid { name: "omega", .. })
         ));
+    }
+
+    /// The faults carry the value and the limit; their messages read after the name.
+    #[test]
+    fn faults_carry_the_value_and_the_limit() {
+        let mut p = SdofParams::public(1.0);
+        p.zeta = -0.05;
+        let e = p.validate().unwrap_err();
+        assert_eq!(
+            e,
+            SdofError::Invalid {
+                name: "zeta",
+                fault: SdofFault::Value {
+                    value: -0.05,
+                    expected: "finite and >= 0"
+                }
+            }
+        );
+        assert_eq!(
+            e.to_string(),
+            "sdof: invalid `zeta`: must be finite and >= 0, got -0.05"
+        );
+        p.zeta = 0.05;
+        p.stiffness = vec![1.0, 0.7, 0.4];
+        let SdofError::Invalid { fault, .. } = p.validate().unwrap_err() else {
+            panic!("not an input error");
+        };
+        assert_eq!(
+            fault.to_string(),
+            "sum |k_r| = 1.1 >= k0 = 1: K(tau) would not stay positive"
+        );
+        let text = |s: &str| match crate::dynamics::bifurcation::Sweep::parse(s) {
+            Err(SdofError::Invalid { fault, .. }) => fault.to_string(),
+            other => panic!("{s}: {other:?}"),
+        };
+        let form = "(expected omega=FROM:TO:COUNT or load=FROM:TO:COUNT)";
+        assert_eq!(
+            text("omega=1:2"),
+            format!("`omega=1:2`: 2 fields after `=`, need 3 {form}")
+        );
+        assert_eq!(
+            text("omega=1:2:0"),
+            format!("`omega=1:2:0`: `0` is not a count >= 1 {form}")
+        );
+        assert_eq!(
+            text("omega=-1:2:3"),
+            format!("`omega=-1:2:3`: omega must stay > 0, got -1:2 {form}")
+        );
+        let e = crate::dynamics::attractors::StartBox::parse("x=0:1:2,v=0:1").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "sdof: invalid `box`: `x=0:1:2,v=0:1`: `0:1:2` has 3 fields, need 2 (expected \
+             x=A:B,v=C:D with A < B, C < D)"
+        );
     }
 }
