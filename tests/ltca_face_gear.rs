@@ -10,7 +10,7 @@ use facegear::gear_data::GearPair;
 use facegear::geometry::FaceGearDrive;
 use facegear::geometry::deviation::NewFlanks;
 use facegear::ltca::{
-    BodyModel, LoadedLifeSettings, LocalModel, LtcaError, LtcaModel, LtcaOptions, PairSelection,
+    BodyModel, LoadedLifeSettings, LocalModel, LtcaModel, LtcaOptions, PairSelection,
     run_loaded_wear,
 };
 use facegear::mesh::{MeshDensity, MeshOptions, mesh_face_gear, mesh_pinion};
@@ -305,7 +305,7 @@ fn bad_options_name_the_option() {
         ),
     ] {
         match LtcaModel::new(&drive, &tca, &pm, &gm, &opts) {
-            Err(LtcaError::InvalidOption { field: f, .. }) => assert_eq!(f, field),
+            Err(e) if e.option().is_some() => assert_eq!(e.option(), Some(field), "{e}"),
             Err(e) => panic!("{field}: {e}"),
             Ok(_) => panic!("{field} accepted"),
         }

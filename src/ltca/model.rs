@@ -150,12 +150,9 @@ impl<'a> LtcaModel<'a> {
     ) -> Result<Self, LtcaError> {
         options.validate()?;
         if tca.positions.len() < 2 {
-            return Err(LtcaError::InvalidOption {
-                field: "tca",
-                reason: format!(
-                    "the unloaded path has {} positions, need 2",
-                    tca.positions.len()
-                ),
+            return Err(LtcaError::ShortPath {
+                positions: tca.positions.len(),
+                min: 2,
             });
         }
         let start = Instant::now();
@@ -488,10 +485,7 @@ fn grid_spacing(
     }
     let band = options.band.unwrap_or(4.0 * b_max);
     if !(band.is_finite() && band > 0.0) {
-        return Err(LtcaError::InvalidOption {
-            field: "band",
-            reason: format!("{band} mm from the path's Hertz semi-axes: give it explicitly"),
-        });
+        return Err(LtcaError::DerivedBand { band_mm: band });
     }
     let (u0, u1) = drive.pinion_axial_range();
     let columns = options.grid.0;

@@ -96,53 +96,50 @@ pub const MAX_POSITIONS: usize = 400;
 impl LtcaOptions {
     /// Checks every option before any long work.
     pub fn validate(&self) -> Result<(), LtcaError> {
-        let bad =
-            |field: &'static str, reason: String| Err(LtcaError::InvalidOption { field, reason });
+        let bad = |field, value, unit, expected| {
+            Err(LtcaError::Value {
+                field,
+                value,
+                unit,
+                expected,
+            })
+        };
+        const POSITIVE: &str = "positive and finite";
         if !(self.torque.is_finite() && self.torque > 0.0) {
-            return bad(
-                "torque",
-                format!("{} N mm: must be positive and finite", self.torque),
-            );
+            return bad("torque", self.torque, "N mm", POSITIVE);
         }
         if !(2..=MAX_POSITIONS).contains(&self.positions) {
-            return bad(
-                "positions",
-                format!(
-                    "{}: need 2 to {MAX_POSITIONS} positions per mesh cycle",
-                    self.positions
-                ),
-            );
+            return Err(LtcaError::Positions {
+                got: self.positions,
+                min: 2,
+                max: MAX_POSITIONS,
+            });
         }
         let (nu, nt) = self.grid;
         if nu < 3 || nt < 5 || nu * nt > MAX_GRID_POINTS_PER_PAIR {
-            return bad(
-                "grid",
-                format!(
-                    "{nu}x{nt}: need at least 3 across and 5 along the profile, and at most {MAX_GRID_POINTS_PER_PAIR} points per pair"
-                ),
-            );
+            return Err(LtcaError::Grid {
+                grid: self.grid,
+                min_across: 3,
+                min_along: 5,
+                max_points: MAX_GRID_POINTS_PER_PAIR,
+            });
         }
         if let Some(b) = self.band
             && !(b.is_finite() && b > 0.0)
         {
-            return bad("band", format!("{b} mm: must be positive and finite"));
+            return bad("band", b, "mm", POSITIVE);
         }
         if !(self.phase_margin.is_finite() && (0.0..=1.0).contains(&self.phase_margin)) {
-            return bad(
-                "phase_margin",
-                format!(
-                    "{}: must lie in [0, 1] (a fraction of the pitch)",
-                    self.phase_margin
-                ),
-            );
+            let expected = "in [0, 1] (a fraction of the pitch)";
+            return bad("phase_margin", self.phase_margin, "", expected);
         }
         if !(self.cutoff.is_finite() && self.cutoff > 0.0) {
-            return bad("cutoff", format!("{} mm: must be positive", self.cutoff));
+            return bad("cutoff", self.cutoff, "mm", POSITIVE);
         }
         if let LocalModel::Penalty { slope } = self.local
             && !(slope.is_finite() && slope > 0.0)
         {
-            return bad("penalty slope", format!("{slope} MPa/mm: must be positive"));
+            return bad("penalty slope", slope, "MPa/mm", POSITIVE);
         }
         self.check_solver()
     }
@@ -159,11 +156,11 @@ impl LtcaOptions {
             ),
         };
         if !(value.is_finite() && ok) {
-            return Err(LtcaError::InvalidOption {
+            return Err(LtcaError::Value {
                 field,
-                reason: format!(
-                    "{value}: must be finite and positive (non-negative for the active set)"
-                ),
+                value,
+                unit: "",
+                expected: "finite and positive (non-negative for the active set)",
             });
         }
         Ok(())
