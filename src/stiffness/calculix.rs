@@ -140,9 +140,9 @@ pub fn run_calculix_with_timeout(
     timeout: Duration,
 ) -> Result<CalculixResult, StiffnessError> {
     if options.element != ElementType::C3D8I {
-        return Err(StiffnessError::InvalidOption {
-            field: "deck element",
-            reason: "the comparison solves C3D8I decks".into(),
+        return Err(StiffnessError::DeckElement {
+            element: options.element,
+            solved: ElementType::C3D8I,
         });
     }
     let a = Assembly::new(drive, tca, position, pinion.clone(), face_gear.clone())?;

@@ -47,23 +47,15 @@ impl StiffnessOptions {
     /// the contact settings.
     pub fn check(&self) -> Result<(), StiffnessError> {
         if self.positions < 2 {
-            return Err(StiffnessError::InvalidOption {
-                field: "positions",
-                reason: format!(
-                    "need at least 2 positions per mesh cycle, got {}",
-                    self.positions
-                ),
+            return Err(StiffnessError::Positions {
+                got: self.positions,
+                min: 2,
             });
         }
         if 2 * self.fourier_order >= self.positions {
-            return Err(StiffnessError::InvalidOption {
-                field: "fourier_order",
-                reason: format!(
-                    "order {} needs more than {} positions, got {}",
-                    self.fourier_order,
-                    2 * self.fourier_order,
-                    self.positions
-                ),
+            return Err(StiffnessError::FourierOrder {
+                order: self.fourier_order,
+                positions: self.positions,
             });
         }
         self.contact.check()
@@ -118,10 +110,13 @@ pub fn mesh_stiffness_curve(
         .iter()
         .map(|p| p.mesh_stiffness(options.contact.torque))
         .collect();
+    // `None` only for a non-finite sample: the order was checked against the count.
     let fit = fit_fourier_series(&km, options.fourier_order).ok_or_else(|| {
-        StiffnessError::InvalidOption {
-            field: "mesh stiffness",
-            reason: format!("a sample is not finite: {km:?}"),
+        let index = km.iter().position(|k| !k.is_finite()).unwrap_or(0);
+        StiffnessError::NonFiniteSample {
+            index,
+            count: km.len(),
+            value: km.get(index).copied().unwrap_or(f64::NAN),
         }
     })?;
     Ok(StiffnessCurve { positions, km, fit })

@@ -92,10 +92,7 @@ impl ContactOptions {
             ("penalty slope", slope),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(StiffnessError::InvalidOption {
-                    field,
-                    reason: format!("{v} is not positive and finite"),
-                });
+                return Err(StiffnessError::NotPositive { field, value: v });
             }
         }
         Ok(())

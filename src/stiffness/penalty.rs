@@ -57,10 +57,7 @@ pub fn penalty_cross_check(
     gaps: GapGeometry,
 ) -> Result<PenaltyCheck, StiffnessError> {
     let LocalCompliance::Penalty { slope } = local else {
-        return Err(StiffnessError::InvalidOption {
-            field: "local compliance",
-            reason: "the penalty cross-check needs the penalty law".into(),
-        });
+        return Err(StiffnessError::NeedsPenaltyLaw);
     };
     let (pinion, face_gear) = model.models()?;
     let (np, ng) = (pinion.equations(), face_gear.equations());
@@ -106,12 +103,8 @@ pub fn penalty_cross_check(
         }
         springs.push((k, b, p));
     }
-    let kmat = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &trips).map_err(|e| {
-        StiffnessError::InvalidOption {
-            field: "coupled model",
-            reason: format!("{e:?}"),
-        }
-    })?;
+    let kmat = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &trips)
+        .map_err(|source| StiffnessError::CoupledModel { size: n, source })?;
     let chol = SymbolicCholesky::analyze(&kmat)?.factor(&kmat)?;
     let u = chol.solve(&rhs)?;
     let mut forces = Vec::with_capacity(springs.len());
