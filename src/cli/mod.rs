@@ -458,10 +458,18 @@ fn named_tca_option(e: crate::analysis::options::TcaError) -> CliError {
             )),
             None => e.into(),
         },
-        TcaError::InvalidOption { field, reason } => match tca_flag(field) {
-            Some(flag) => limits::command_line(format!("{flag} {reason}")),
+        TcaError::NotFinite { field, value } => match tca_flag(field) {
+            Some(flag) => {
+                limits::command_line(format!("{flag} must be a finite number, got {value}"))
+            }
             None => e.into(),
         },
+        TcaError::Positions { got, min, max } => limits::command_line(format!(
+            "--positions must be between {min} and {max}, got {got}"
+        )),
+        TcaError::Approach { value, max_mm } => limits::command_line(format!(
+            "--approach must be positive and at most {max_mm} mm, got {value}"
+        )),
         _ => e.into(),
     }
 }

@@ -50,9 +50,22 @@ pub enum TcaError {
     /// No part of the path of contact lies on the active surfaces.
     #[error("TCA: {reason}")]
     NoPath { reason: String },
-    /// An option is out of range.
-    #[error("TCA: invalid option `{field}`: {reason}")]
-    InvalidOption { field: &'static str, reason: String },
+    /// An option (a misalignment) that is not a finite number.
+    #[error(
+        "TCA: invalid option `{field}`: must be a finite number, got {}",
+        crate::math::short_number(*.value)
+    )]
+    NotFinite { field: &'static str, value: f64 },
+    /// Positions along the path outside `min..=max`.
+    #[error("TCA: invalid option `positions`: must be between {min} and {max}, got {got}")]
+    Positions { got: usize, min: usize, max: usize },
+    /// An approach (mm) not positive or above `max_mm`.
+    #[error(
+        "TCA: invalid option `approach`: must be positive and at most {} mm, got {}",
+        crate::math::plain_number(*.max_mm),
+        crate::math::short_number(*.value)
+    )]
+    Approach { value: f64, max_mm: f64 },
     /// A misalignment beyond its documented range ([`super::ranges`]).
     #[error(
         "TCA: `{field}` = {value} {unit} is outside the range the TCA models, |{field}| <= \

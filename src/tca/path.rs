@@ -915,21 +915,16 @@ pub const MAX_APPROACH: f64 = 1.0;
 /// documented ranges ([`super::ranges`]), before any work.
 fn check_options(drive: &FaceGearDrive, options: &TcaOptions) -> Result<(), TcaError> {
     if !(2..=MAX_POSITIONS).contains(&options.positions) {
-        return Err(TcaError::InvalidOption {
-            field: "positions",
-            reason: format!(
-                "must be between 2 and {MAX_POSITIONS}, got {}",
-                options.positions
-            ),
+        return Err(TcaError::Positions {
+            got: options.positions,
+            min: 2,
+            max: MAX_POSITIONS,
         });
     }
     if !(options.approach > 0.0 && options.approach <= MAX_APPROACH) {
-        return Err(TcaError::InvalidOption {
-            field: "approach",
-            reason: format!(
-                "must be positive and at most {MAX_APPROACH} mm, got {}",
-                options.approach
-            ),
+        return Err(TcaError::Approach {
+            value: options.approach,
+            max_mm: MAX_APPROACH,
         });
     }
     check_misalignment(drive, &options.misalignment)

@@ -82,9 +82,9 @@ fn ranges(drive: &FaceGearDrive, m: &Misalignment) -> [Range; 4] {
 pub fn check_misalignment(drive: &FaceGearDrive, m: &Misalignment) -> Result<(), TcaError> {
     for r in ranges(drive, m) {
         if !r.value.is_finite() {
-            return Err(TcaError::InvalidOption {
+            return Err(TcaError::NotFinite {
                 field: r.field,
-                reason: format!("must be a finite number, got {}", r.value),
+                value: r.value,
             });
         }
         if r.value.abs() > r.limit {
@@ -155,5 +155,49 @@ mod tests {
             }
             assert!(check_misalignment(&drive, &m.scaled(1.0 / just)).is_ok());
         }
+    }
+
+    /// A non-finite misalignment, positions and an approach out of range: the refusal
+    /// carries the field and the value, the message the limit.
+    #[test]
+    fn option_refusals_carry_the_value() {
+        let drive = FaceGearDrive::try_new(&GearPair::default_pair().unwrap()).unwrap();
+        let m = Misalignment {
+            shaft_angle: f64::NAN,
+            ..Default::default()
+        };
+        let e = check_misalignment(&drive, &m).unwrap_err();
+        assert!(matches!(
+            e,
+            TcaError::NotFinite {
+                field: "misalignment.shaft_angle",
+                ..
+            }
+        ));
+        let run = |options| {
+            crate::tca::run_tca(&drive, &options)
+                .unwrap_err()
+                .to_string()
+        };
+        let base = crate::tca::TcaOptions::default();
+        let e = run(crate::tca::TcaOptions {
+            positions: 1,
+            ..base
+        });
+        assert_eq!(
+            e,
+            format!(
+                "TCA: invalid option `positions`: must be between 2 and {}, got 1",
+                crate::tca::path::MAX_POSITIONS
+            )
+        );
+        let e = run(crate::tca::TcaOptions {
+            approach: 2.0,
+            ..base
+        });
+        assert_eq!(
+            e,
+            "TCA: invalid option `approach`: must be positive and at most 1 mm, got 2"
+        );
     }
 }
