@@ -180,27 +180,25 @@ fn member_stress(
     if !by_sectors {
         model.member_model(member)?;
     }
-    let stresses = member_stress_with_factor(model, member, mesh, curve);
+    let stresses = member_stress_with_factor(model, (member, by_sectors), mesh, curve);
     if model.retention() == FactorRetention::Release {
         model.release_model(member);
     }
     stresses
 }
 
-/// [`member_stress`] on the factor `model` holds for `member`.
+/// [`member_stress`] on the sectors (`by_sectors`) or the whole factor `model` holds
+/// for `member`.
 fn member_stress_with_factor(
     model: &ContactModel<'_>,
-    member: Member,
+    (member, by_sectors): (Member, bool),
     mesh: &MemberMesh,
     curve: &StiffnessCurve,
 ) -> Result<MemberStress, AnalysisError> {
     let pinion = member == Member::Pinion;
     let (material, kind) = model.material_and_element();
     let solve = |chunk: &[Vec<NodalLoad>]| -> Result<Vec<NodalStresses>, AnalysisError> {
-        if let Some(sectors) = model
-            .held_sectors(member)
-            .filter(|_| model.held_model(member).is_none())
-        {
+        if let Some(sectors) = model.held_sectors(member).filter(|_| by_sectors) {
             let fields = sectors
                 .solve_loads(chunk)
                 .map_err(LoadedContactError::from)?;
