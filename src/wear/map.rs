@@ -36,7 +36,7 @@ impl FlankWearGrid {
             linspace(u.0, u.1, nu).collect(),
             linspace(t.0, t.1, nt).collect(),
         );
-        let surface = PchipGrid::new(uu[0], uu[1] - uu[0], tt[0], tt[1] - tt[0], &depth);
+        let surface = surface_of(&uu, &tt, &depth);
         Self {
             u: uu,
             t: tt,
@@ -52,13 +52,7 @@ impl FlankWearGrid {
                 *d += factor * x;
             }
         }
-        self.surface = PchipGrid::new(
-            self.u[0],
-            self.u[1] - self.u[0],
-            self.t[0],
-            self.t[1] - self.t[0],
-            &self.depth,
-        );
+        self.surface = surface_of(&self.u, &self.t, &self.depth);
     }
 
     /// Interpolated depth with derivatives. Outside the grid the depth is continued
@@ -96,6 +90,11 @@ impl FlankWearGrid {
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
+}
+
+/// The interpolant of the nodal `depth` on the uniform nodes `u` x `t`.
+fn surface_of(u: &[f64], t: &[f64], depth: &[Vec<f64>]) -> PchipGrid {
+    PchipGrid::new(u[0], u[1] - u[0], t[0], t[1] - t[0], depth)
 }
 
 /// The wear of both working flanks.
